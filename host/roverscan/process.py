@@ -180,10 +180,14 @@ def score_against_truth(report: dict[str, Any], survey: SurveyMap, truth: Ground
         )
     report["quality"] = wall_quality(survey, truth)
     space_truth = match_true_spaces(report, survey, truth)
+    opening_truth = match_true_opening_sizes(report, survey, truth)
     for row in report["dimensions"]:
         space, _, measure = row["name"].rpartition(".")
         t = truth.dimensions.get(row["name"])
-        if t is None and space in space_truth:
+        if space in opening_truth:
+            # Openings by where they lie, not by the order they were named in.
+            row["true_opening"], t = opening_truth[space]["at_xy"], opening_truth[space][measure]
+        elif t is None and space in space_truth:
             row["true_space"], t = space_truth[space][0], space_truth[space][1].get(measure)
         if t is not None:
             row.update(
@@ -216,6 +220,32 @@ def match_true_spaces(
         if entry["name"] in matches:
             entry["true_space"] = matches[entry["name"]][0]
     return matches
+
+
+def match_true_opening_sizes(report: dict[str, Any], survey: SurveyMap, truth: GroundTruth) -> dict[str, Any]:
+    """Measured openings matched to the world's doors and windows by where they lie (nearest
+    centre of the same kind within 0.5 m, after the ATE alignment): per opening name its true
+    ``width``, ``height`` and the true centre ``at_xy`` (world frame)."""
+    from roverscan.errors import RoverscanError
+    from roverscan.scoring import match_true_openings, survey_to_world
+    from roverscan.sim.world import load_world
+
+    path = truth.paths.get(survey.reference)
+    if path is None or not report.get("openings"):
+        return {}
+    try:
+        world = load_world(truth.world)
+    except RoverscanError:
+        return {}
+    reference = next(m for m in survey.rovers if m.rover_id == survey.reference)
+    rotation, translation = survey_to_world(reference.slam.stamps, reference.slam.poses, path)
+    centres = {o["name"]: np.array(o["centre_xy_m"]) for o in report["openings"]}
+    kinds = {o["name"]: o["kind"] for o in report["openings"]}
+    matches = match_true_openings(centres, kinds, rotation, translation, world)
+    return {
+        name: {"width": t.width_m, "height": t.height_m, "at_xy": [round(float(c), 3) for c in t.centre_xy]}
+        for name, t in matches.items()
+    }
 
 
 def wall_quality(survey: SurveyMap, truth: GroundTruth) -> dict[str, Any]:

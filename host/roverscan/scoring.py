@@ -232,3 +232,53 @@ def true_space_dimensions(
             taken.add(space.name)
             break
     return matches
+
+
+@dataclass(frozen=True)
+class TrueOpening:
+    """A door or window of the simulated world: its centre in the wall (world x–y), its size."""
+
+    kind: str
+    centre_xy: FloatArray
+    width_m: float
+    height_m: float
+
+
+def true_openings(world: World) -> list[TrueOpening]:
+    """Every opening of the world, one per straight wall piece it cuts (``wall_slabs``)."""
+    from roverscan.sim.world import wall_slabs
+
+    found: list[TrueOpening] = []
+    for slab in wall_slabs(world):
+        for s0, s1, sill, head in slab.openings:
+            centre = slab.a + 0.5 * (s0 + s1) * slab.direction
+            found.append(TrueOpening("door" if sill <= 0.0 else "window", centre, s1 - s0, head - sill))
+    return found
+
+
+def match_true_openings(
+    centres_xy: dict[str, FloatArray],
+    kinds: dict[str, str],
+    rotation: FloatArray,
+    translation: FloatArray,
+    world: World,
+    max_distance_m: float = 0.5,
+) -> dict[str, TrueOpening]:
+    """Measured openings (survey-frame centres, aligned into the world) matched to the world's
+    openings of the same kind by the nearest centre within ``max_distance_m``; a true opening is
+    given to one measured opening at most, the nearest."""
+    candidates: list[tuple[float, str, int]] = []
+    truth = true_openings(world)
+    for name, centre in centres_xy.items():
+        xy = rotation @ np.asarray(centre, dtype=np.float64) + translation
+        for k, opening in enumerate(truth):
+            d = float(np.linalg.norm(xy - opening.centre_xy))
+            if opening.kind == kinds[name] and d <= max_distance_m:
+                candidates.append((d, name, k))
+    matches: dict[str, TrueOpening] = {}
+    taken: set[int] = set()
+    for _d, name, k in sorted(candidates):
+        if name not in matches and k not in taken:
+            matches[name] = truth[k]
+            taken.add(k)
+    return matches

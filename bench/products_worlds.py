@@ -1,0 +1,164 @@
+"""Every measured dimension of every built-in world against its truth, one rover per survey.
+
+    nice .venv/bin/python bench/products_worlds.py [--worlds corridor,academic-block]
+        [--seeds 7,1] [--cache DIR] [--keep DIR]
+
+Each world is simulated with one rover (its first team's first route) for each seed and processed
+by ``process_session``. One table lists every dimension the report scored against the world
+(lengths in %, widths, heights and openings in cm; openings matched to the world's doors and
+windows by position) and the wall points' RMSE against the true faces, each marked against its
+target: length ≤ 0.2 %, width and height ≤ 1 cm, opening width and height ≤ 2 cm, wall RMSE
+≤ 1 cm. A summary per kind of figure over all runs follows (count within target, mean, standard
+deviation and largest error).
+
+``--cache DIR`` keeps the simulated sessions (DIR/WORLD-SEED/session) and reuses them, so a change
+of the processing is measured on the same recordings; ``--keep DIR`` keeps each run's products
+(DIR/WORLD-SEED/report.json and the rest).
+"""
+
+from __future__ import annotations
+
+import argparse
+import shutil
+import tempfile
+import time
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from roverscan.config.team import default_team
+from roverscan.process import process_session
+from roverscan.sim.world import load_world
+
+WORLDS = ("corridor", "academic-block", "new-building", "featureless-corridor")
+
+# kind of figure -> (unit, target); errors of lengths in %, of everything else in cm.
+TARGETS: dict[str, tuple[str, float]] = {
+    "length": ("%", 0.2),
+    "width": ("cm", 1.0),
+    "height": ("cm", 1.0),
+    "opening width": ("cm", 2.0),
+    "opening height": ("cm", 2.0),
+    "wall RMSE": ("cm", 1.0),
+}
+
+
+@dataclass
+class Figure:
+    """One measured figure of one run against its truth."""
+
+    world: str
+    seed: int
+    name: str
+    kind: str  # a key of TARGETS
+    measured: float  # metres
+    truth: float | None  # metres; None for the wall RMSE
+    error: float  # in the kind's unit (signed; the RMSE itself for walls)
+
+    @property
+    def within(self) -> bool:
+        """Whether the error is within the kind's target."""
+        return abs(self.error) <= TARGETS[self.kind][1]
+
+
+def figure_kind(name: str) -> str:
+    """The target a dimension row is held to, from its name (``door-1.width``, ``room-1.length``)."""
+    space, _, measure = name.rpartition(".")
+    if space.startswith(("door-", "window-")):
+        return f"opening {measure}"
+    return measure
+
+
+def report_figures(world: str, seed: int, report: dict[str, Any]) -> list[Figure]:
+    """The scored figures of one report."""
+    figures = []
+    for row in report["dimensions"]:
+        if "truth_m" not in row:
+            continue
+        kind = figure_kind(row["name"])
+        if kind not in TARGETS:
+            continue
+        unit = TARGETS[kind][0]
+        err = row["error_pct"] if unit == "%" else 100.0 * row["error_m"]
+        figures.append(Figure(world, seed, row["name"], kind, row["measured_m"], row["truth_m"], err))
+    quality = report.get("quality", {})
+    if "wall_rmse_m" in quality:
+        rmse = quality["wall_rmse_m"]
+        figures.append(Figure(world, seed, "walls", "wall RMSE", rmse, None, 100.0 * rmse))
+    return figures
+
+
+def run_world(world: str, seed: int, cache: Path | None, keep: Path | None) -> tuple[dict[str, Any], float]:
+    """Simulate (or reuse a cached session) and process one world; the report and processing CPU s."""
+    from roverscan.cli import run_simulation
+
+    with tempfile.TemporaryDirectory() as tmp:
+        run_dir = (keep or Path(tmp)) / f"{world}-{seed}"
+        session = (cache or Path(tmp) / "sessions") / f"{world}-{seed}" / "session"
+        if not (session / "session.toml").exists() and not any(session.glob("*.mcap")):
+            if session.exists():
+                shutil.rmtree(session)
+            run_simulation(load_world(world), default_team(1), seed, session, True, True)
+        if run_dir.exists():
+            shutil.rmtree(run_dir)
+        cpu = time.process_time()
+        report = process_session(session, run_dir, force=True)
+        return report, time.process_time() - cpu
+
+
+def print_table(figures: list[Figure]) -> None:
+    """One line per figure: measured, truth, error and the verdict against its target."""
+    print(f"{'world':22} {'seed':>4}  {'figure':22} {'measured':>10} {'truth':>9} {'error':>10}  target")
+    for f in figures:
+        unit, target = TARGETS[f.kind]
+        truth = f"{f.truth:9.3f}" if f.truth is not None else " " * 9
+        verdict = "ok" if f.within else "MISSED"
+        print(
+            f"{f.world:22} {f.seed:4d}  {f.name:22} {f.measured:10.4f} {truth} "
+            f"{f.error:+8.2f}{unit:>2}  ≤ {target:g} {unit} {verdict}"
+        )
+
+
+def print_summary(figures: list[Figure]) -> None:
+    """Per kind of figure over every run: how many within target, mean, sd and largest error."""
+    import numpy as np
+
+    print()
+    print(f"{'kind':16} {'n':>4} {'within':>7} {'mean':>8} {'sd':>7} {'max |e|':>8}  target")
+    for kind, (unit, target) in TARGETS.items():
+        errors = np.array([f.error for f in figures if f.kind == kind])
+        if errors.size == 0:
+            continue
+        within = int(np.count_nonzero(np.abs(errors) <= target))
+        print(
+            f"{kind:16} {errors.size:4d} {within:7d} {errors.mean():+8.2f} {errors.std():7.2f} "
+            f"{np.abs(errors).max():8.2f}  ≤ {target:g} {unit}"
+        )
+
+
+def main() -> None:
+    """Run every requested world and seed, then print the table and the summary."""
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--worlds", default=",".join(WORLDS))
+    parser.add_argument("--seeds", default="7")
+    parser.add_argument("--cache", type=Path, default=None, help="keep and reuse simulated sessions here")
+    parser.add_argument("--keep", type=Path, default=None, help="keep each run's products here")
+    args = parser.parse_args()
+    figures: list[Figure] = []
+    for world in args.worlds.split(","):
+        for seed in (int(s) for s in args.seeds.split(",")):
+            report, cpu = run_world(world, seed, args.cache, args.keep)
+            ate = report["rovers"][0].get("ate_rmse_m", float("nan"))
+            t = report["timings_s"]
+            print(
+                f"# {world} seed {seed}: ATE {100 * ate:.1f} cm, processing CPU {cpu:.1f} s "
+                f"(segment {t.get('segment', 0):.1f} s, measure {t.get('measure', 0):.1f} s wall)",
+                flush=True,
+            )
+            figures += report_figures(world, seed, report)
+    print_table(figures)
+    print_summary(figures)
+
+
+if __name__ == "__main__":
+    main()
