@@ -8,7 +8,12 @@ import math
 import numpy as np
 
 from roverscan.slam.config import SlamConfig
-from roverscan.team.joint_graph import _motion_information, _sighting_information
+from roverscan.team.joint_graph import (
+    TRAJECTORY_SIGMA_SCALE,
+    _motion_information,
+    _sighting_information,
+    well_constrained,
+)
 
 
 def test_short_steps_add_up_to_one_keyframe_step() -> None:
@@ -37,3 +42,30 @@ def test_sighting_information_follows_range_and_bearing() -> None:
     # The peer straight to the left: range σ along y, bearing σ × range across (along x).
     assert math.isclose(math.sqrt(cov[1, 1]), sigma_r, rel_tol=1e-3)
     assert math.isclose(math.sqrt(cov[0, 0]), r * sigma_b, rel_tol=1e-3)
+
+
+def test_degenerate_step_is_free_along_the_travel_only() -> None:
+    config = SlamConfig()
+    step = np.array([config.keyframe_distance_m, 0.0, 0.0])
+    stiff = np.linalg.inv(_motion_information(step, config))
+    free = np.linalg.inv(_motion_information(step, config, degenerate=True))
+    # Along the travel (x) the full keyframe σ (100× the variance of the scaled-down σ) …
+    assert math.isclose(free[0, 0], stiff[0, 0] / TRAJECTORY_SIGMA_SCALE**2, rel_tol=1e-6)
+    # … across it and in heading unchanged.
+    assert math.isclose(free[1, 1], stiff[1, 1], rel_tol=1e-6)
+    assert math.isclose(free[2, 2], stiff[2, 2], rel_tol=1e-6)
+
+
+def test_a_sliding_match_keeps_only_its_strong_direction_and_heading() -> None:
+    rotation = np.array([[math.cos(0.3), -math.sin(0.3)], [math.sin(0.3), math.cos(0.3)]])
+    info = np.zeros((3, 3))
+    info[:2, :2] = rotation @ np.diag([20000.0, 400.0]) @ rotation.T  # weak along rotation[:, 1]
+    info[2, 2] = 50000.0
+    kept = well_constrained(info)
+    weak, strong = rotation[:, 1], rotation[:, 0]
+    assert abs(weak @ kept[:2, :2] @ weak) < 1e-6
+    assert math.isclose(strong @ kept[:2, :2] @ strong, 20000.0, rel_tol=1e-9)
+    assert kept[2, 2] == 50000.0
+    # A well-constrained match is left as it is.
+    info[:2, :2] = np.diag([20000.0, 10000.0])
+    assert np.array_equal(well_constrained(info), info)

@@ -61,19 +61,29 @@ SCAN_MATCH_RADIUS_M = 2.0
 SCAN_MATCH_STRIDE = 2
 # A's submap holds its nearest keyframe and this many either side.
 SUBMAP_HALF_KEYFRAMES = 3
-# UWB ranges closer in time than this to the last one used add nothing new.
-UWB_SPACING_S = 0.5
+# UWB ranges are pooled over this long (s): both radios range at ~10 Hz each.
+UWB_SPACING_S = 1.0
+# Exchanges with a weaker first path than this are reflected or blocked (uwb_proximity).
+UWB_MIN_QUALITY = 0.75
+# A bin's σ never falls below this (m): timing and antenna-mount doubts do not average out.
+UWB_BIN_SIGMA_FLOOR_M = 0.02
 # The SLAM back end's keyframe σ (2 %/m) are sized to let loop closures absorb long drift; the
 # scan-matched trajectory itself is far tighter (ATE ~3 cm over ~35 m, about 0.1 %), and with the
 # full σ the graph bent both trajectories to absorb the meeting's few-millimetre residuals
 # (academic-block r2 walls 2.9 → 4.1 cm). At 0.1 × σ it leaves them rigid unless scans disagree.
 TRAJECTORY_SIGMA_SCALE = 0.1
+# A scan whose position information is this much weaker in its worst direction than in its best
+# left the travel to the odometry (``SlamResult.degeneracy``).
+DEGENERATE_RATIO = 0.1
 # Scan-to-map: B's keyframes against A's whole occupancy grid (occupied cells as the submap), in a
 # tight window around the placement so that repeating features (pillars, bays) cannot alias.
 GRID_MATCH_WINDOW_M = 0.3
 GRID_MATCH_WINDOW_RAD = 0.035
 GRID_MATCH_MIN_INLIER_SHARE = 0.5
 GRID_MATCH_ENABLED = True
+# A match whose weakest position direction holds less than this share of its strongest one's
+# information keeps only the strong direction and the heading (``well_constrained``).
+MATCH_DEGENERACY_RATIO = 0.15
 # Observation instants closer than this to an existing node share it.
 NODE_MERGE_S = 1e-3
 
@@ -175,12 +185,16 @@ def keyframe_scans(rover: RoverMap) -> list[KeyframeScan]:
     return out
 
 
-def _motion_information(z: FloatArray, config: SlamConfig) -> FloatArray:
+def _motion_information(z: FloatArray, config: SlamConfig, degenerate: bool = False) -> FloatArray:
     """Information of the SLAM motion ``z`` between two consecutive nodes, from the SLAM back end's
     σ between keyframes (``keyframe_sigma_*``, × ``TRAJECTORY_SIGMA_SCALE``) as a random walk:
     nodes are denser than keyframes (every sighting adds one), so a step's variance is its share
     of one keyframe step's — N short steps making up a keyframe step add up to that step's
-    variance, and a rover standing still stays stiff instead of turning freely in N tiny steps."""
+    variance, and a rover standing still stays stiff instead of turning freely in N tiny steps.
+
+    ``degenerate``: the scans of this step left the position along the travel unconstrained (the
+    SLAM front end leaned on the odometry there), so along the travel the step carries the SLAM's
+    full keyframe σ, not its scaled-down share; across the travel the scans still fixed it."""
     distance = float(np.hypot(z[0], z[1]))
     turn = abs(float(z[2]))
     step_m, step_rad = config.keyframe_distance_m, config.keyframe_angle_rad
@@ -195,7 +209,24 @@ def _motion_information(z: FloatArray, config: SlamConfig) -> FloatArray:
         + share * config.keyframe_sigma_rotation_min_rad**2
     )
     scale = TRAJECTORY_SIGMA_SCALE**2
-    return np.diag([1.0 / variance_t, 1.0 / variance_t, 1.0 / variance_r]) / scale
+    information = np.diag([1.0 / variance_t, 1.0 / variance_t, 1.0 / variance_r]) / scale
+    if degenerate and distance > 1e-6:
+        # The pose graph's error is written in the frame rotated by z's heading (posegraph module).
+        c, s = math.cos(z[2]), math.sin(z[2])
+        along = np.array([[c, s], [-s, c]]) @ (z[:2] / distance)
+        information[:2, :2] -= (1.0 - scale) / (variance_t * scale) * np.outer(along, along)
+    return information
+
+
+def _degenerate_steps(rover: RoverMap, node_stamps: FloatArray) -> NDArray[np.bool_]:
+    """Per step between consecutive nodes: whether the SLAM's scan nearest the step's middle left
+    a direction unconstrained (``SlamResult.degeneracy`` below ``DEGENERATE_RATIO``)."""
+    slam = rover.slam
+    if len(node_stamps) < 2 or len(slam.degeneracy) == 0:
+        return np.zeros(max(len(node_stamps) - 1, 0), dtype=bool)
+    middles = 0.5 * (node_stamps[1:] + node_stamps[:-1])
+    nearest = np.clip(np.searchsorted(slam.stamps, middles), 0, len(slam.stamps) - 1)
+    return np.asarray(slam.degeneracy[nearest] < DEGENERATE_RATIO)
 
 
 def _sighting_information(rows: FloatArray) -> FloatArray:
@@ -209,13 +240,30 @@ def _sighting_information(rows: FloatArray) -> FloatArray:
     return out
 
 
-def _uwb_instants(meeting: PairMeeting) -> list[tuple[float, float]]:
-    """(stamp, range) of the meeting's UWB ranges, thinned to one per ``UWB_SPACING_S``."""
-    kept: list[tuple[float, float]] = []
-    for u in sorted(meeting.observations.uwb, key=lambda u: u.stamp):
-        if not kept or u.stamp - kept[-1][0] >= UWB_SPACING_S:
-            kept.append((u.stamp, u.range_m))
-    return kept
+def uwb_range_bins(a: RoverMap, b: RoverMap) -> list[tuple[float, float, float]]:
+    """(stamp, range, σ) of the UWB ranges between ``a`` and ``b`` over the whole survey — both
+    radios' exchanges with a clear first path (quality ≥ ``UWB_MIN_QUALITY``) — pooled in bins of
+    ``UWB_SPACING_S``: the bin's median range at its mean stamp, σ = ``UWB_SIGMA_M``/√n (floor
+    ``UWB_BIN_SIGMA_FLOOR_M``). The far ranges of the approach tie the two rovers' travel together:
+    their sum is what the merged map's length between the rovers' two ends depends on."""
+    t0 = max(float(a.slam.stamps[0]), float(b.slam.stamps[0]))
+    t1 = min(float(a.slam.stamps[-1]), float(b.slam.stamps[-1]))
+    rows = [
+        (u.stamp, u.range_m)
+        for observer, peer in ((a, b), (b, a))
+        for u in observer.streams.uwb_ranges
+        if u.peer_id == peer.rover_id and u.quality >= UWB_MIN_QUALITY and t0 <= u.stamp <= t1
+    ]
+    if not rows:
+        return []
+    values = np.array(sorted(rows), dtype=np.float64)
+    bins = np.floor((values[:, 0] - t0) / UWB_SPACING_S).astype(np.intp)
+    cuts = np.flatnonzero(np.diff(bins)) + 1
+    out: list[tuple[float, float, float]] = []
+    for part in np.split(values, cuts):
+        sigma = max(UWB_SIGMA_M / math.sqrt(len(part)), UWB_BIN_SIGMA_FLOOR_M)
+        out.append((float(part[:, 0].mean()), float(np.median(part[:, 1])), sigma))
+    return out
 
 
 def optimise_team(
@@ -230,10 +278,15 @@ def optimise_team(
     by_id = {m.rover_id: m for m in placed}
     used = [m for m in meetings if m.a in by_id and m.b in by_id]
     extra: dict[str, list[float]] = {r: [] for r in by_id}
-    uwb_by_meeting = [_uwb_instants(m) for m in used]
+    # The pair's ranges over the whole survey enter once, with its first meeting's bias.
+    first_of_pair = {(m.a, m.b): k for k, m in reversed(list(enumerate(used)))}
+    uwb_by_meeting = [
+        uwb_range_bins(by_id[m.a], by_id[m.b]) if first_of_pair[(m.a, m.b)] == k else []
+        for k, m in enumerate(used)
+    ]
     for meeting, uwb in zip(used, uwb_by_meeting, strict=True):
         obs = meeting.observations
-        stamps = [s.stamp for s in (*obs.a_sees_b, *obs.b_sees_a)] + [t for t, _ in uwb]
+        stamps = [s.stamp for s in (*obs.a_sees_b, *obs.b_sees_a)] + [t for t, _, _ in uwb]
         extra[meeting.a] += stamps
         extra[meeting.b] += stamps
 
@@ -251,9 +304,11 @@ def optimise_team(
         local = rover.slam.pose_at(node_stamps)
         initial = compose(placements[rover.rover_id], local)
         nodes = np.array([graph.add_node(p) for p in initial], dtype=np.intp)
+        degenerate = _degenerate_steps(rover, node_stamps)
         for k in range(len(nodes) - 1):
             z = relative(local[k], local[k + 1])
-            graph.add_edge(int(nodes[k]), int(nodes[k + 1]), z, _motion_information(z, config))
+            info = _motion_information(z, config, bool(degenerate[k]))
+            graph.add_edge(int(nodes[k]), int(nodes[k + 1]), z, info)
             kinds.append("trajectory")
         key_nodes = nodes[np.clip(np.searchsorted(node_stamps, key_stamps - NODE_MERGE_S), 0, len(nodes) - 1)]
         chains[rover.rover_id] = RoverChain(rover.rover_id, node_stamps, nodes, initial, keyframes, key_nodes)
@@ -275,7 +330,7 @@ def optimise_team(
         ant_a = by_id[meeting.a].config.uwb.antenna
         ant_b = by_id[meeting.b].config.uwb.antenna
         dz = ant_a.z_m - ant_b.z_m
-        for stamp, range_m in uwb:
+        for stamp, range_m, sigma in uwb:
             i, j = a.node_at(stamp), b.node_at(stamp)
             rel = relative(poses[i], poses[j])
             antenna_b = transform_points(rel, np.array([[ant_b.x_m, ant_b.y_m]]))[0]
@@ -286,7 +341,7 @@ def optimise_team(
             measured = math.sqrt(max((range_m - meeting.estimate.uwb_bias_m) ** 2 - dz * dz, 0.0))
             u = d / planar
             info = np.zeros((3, 3))
-            info[:2, :2] = np.outer(u, u) / UWB_SIGMA_M**2
+            info[:2, :2] = np.outer(u, u) / sigma**2
             z = np.array([*(rel[:2] + (measured - planar) * u), 0.0])
             graph.add_edge(i, j, z, info, robust=True)
             kinds.append("uwb")
@@ -333,6 +388,21 @@ def optimise_team(
     )
 
 
+def well_constrained(information: FloatArray) -> FloatArray:
+    """A scan match's information (3×3, position and heading) with the position direction its
+    Hessian leaves nearly free taken out, when that direction carries less than
+    ``MATCH_DEGENERACY_RATIO`` of the best one's information (as the SLAM's degeneracy detection
+    judges a scan). Along a corridor a match slides: its weak direction's information, computed at
+    the slid optimum, overstates how well it knows where along the corridor it is (measured in
+    academic-block: five accepted matches 7–12 cm off along their weak direction at 2–5 σ)."""
+    values, vectors = np.linalg.eigh(information[:2, :2])
+    if values[0] >= MATCH_DEGENERACY_RATIO * values[1]:
+        return information
+    weak = np.array([vectors[0, 0], vectors[1, 0], 0.0])
+    projection = np.eye(3) - np.outer(weak, weak)
+    return projection @ information @ projection
+
+
 def _scan_match_edges(
     graph: PoseGraph, a: RoverChain, b: RoverChain, poses: FloatArray, settings: LoopSearchSettings
 ) -> int:
@@ -362,7 +432,11 @@ def _scan_match_edges(
         if match is None:
             continue
         graph.add_edge(
-            int(a.keyframe_nodes[centre]), int(b.keyframe_nodes[k]), match.z, match.information, robust=True
+            int(a.keyframe_nodes[centre]),
+            int(b.keyframe_nodes[k]),
+            match.z,
+            well_constrained(match.information),
+            robust=True,
         )
         added += 1
     return added
@@ -377,8 +451,9 @@ def _grid_match_edges(
     poses: FloatArray,
 ) -> int:
     """Match every ``SCAN_MATCH_STRIDE``-th keyframe of B against A's occupancy grid (its occupied
-    cells, in A's map frame = A's first node) within a tight window; each verified match becomes a
-    robust edge from A's first node. Returns how many were added."""
+    cells, in A's map frame) within a tight window; each verified match becomes a robust edge from
+    A's keyframe node nearest to B there (A's map is where A's trajectory put it, so where the graph
+    bends A's trajectory the match follows). Returns how many were added."""
     grid = a_map.slam.grid
     rows, cols = np.nonzero(grid.probabilities > 0.65)
     if len(rows) < 50:
@@ -393,17 +468,21 @@ def _grid_match_edges(
     )
     submap = Submap(cells, settings)
     frame = np.asarray(a_placement, dtype=np.float64)  # A's map frame in the survey frame
-    first = int(a.nodes[0])  # the edge is written from A's first node, wherever it sits
+    a_poses = poses[a.keyframe_nodes]
     added = 0
     for k in range(0, len(b.keyframes), SCAN_MATCH_STRIDE):
-        guess = relative(frame, poses[b.keyframe_nodes[k]])
+        b_pose = poses[b.keyframe_nodes[k]]
+        guess = relative(frame, b_pose)
         if len(b.keyframes[k].points) < 20:
             continue
         match = match_loop(submap, b.keyframes[k].points, guess)
         if match is None:
             continue
-        z = compose(relative(poses[first], frame), match.z)
-        graph.add_edge(first, int(b.keyframe_nodes[k]), z, match.information, robust=True)
+        nearest = int(a.keyframe_nodes[np.argmin(np.hypot(*(a_poses[:, :2] - b_pose[:2]).T))])
+        # The residual of an edge is written in the measured pose's frame (posegraph module), so
+        # the match's information holds whichever of A's nodes the edge starts from.
+        z = compose(relative(poses[nearest], frame), match.z)
+        graph.add_edge(nearest, int(b.keyframe_nodes[k]), z, well_constrained(match.information), robust=True)
         added += 1
     return added
 
