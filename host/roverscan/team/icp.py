@@ -33,6 +33,9 @@ class IcpResult:
     inlier_rmse_m: float
     points_a: int
     points_b: int
+    # False when the start already showed that the fit cannot reach ``min_fitness`` (``fitness`` is
+    # then that bound: the share of B's points with a partner within the last distance + the reach).
+    ran: bool = True
 
 
 def planar_matrix(pose: FloatArray) -> FloatArray:
@@ -49,6 +52,12 @@ def planar_pose(matrix: FloatArray) -> FloatArray:
     return np.array([matrix[0, 3], matrix[1, 3], math.atan2(matrix[1, 0], matrix[0, 0])])
 
 
+def _placed(points: FloatArray, pose: FloatArray) -> FloatArray:
+    """``points`` moved by the planar ``pose``."""
+    m = planar_matrix(pose)
+    return points @ m[:3, :3].T + m[:3, 3]
+
+
 def overlap_mask(points: FloatArray, other: FloatArray, cell_m: float = 0.5) -> NDArray[np.bool_]:
     """Which of ``points`` lie in a 3D cell of ``cell_m`` (or one of its 26 neighbours) that also
     holds points of ``other``: the region both clouds cover."""
@@ -62,7 +71,8 @@ def overlap_mask(points: FloatArray, other: FloatArray, cell_m: float = 0.5) -> 
     def keys(cells: NDArray[np.int64]) -> NDArray[np.int64]:
         return (cells[:, 0] * dims[1] + cells[:, 1]) * dims[2] + cells[:, 2]
 
-    cells = np.floor((other - lo) / cell_m).astype(np.int64)
+    # The occupied cells first (far fewer than the points), then their neighbourhoods.
+    cells = np.unique(np.floor((other - lo) / cell_m).astype(np.int64), axis=0)
     grown = np.unique(
         np.concatenate(
             [
@@ -77,10 +87,23 @@ def overlap_mask(points: FloatArray, other: FloatArray, cell_m: float = 0.5) -> 
 
 
 def refine_transform_icp(
-    cloud_a: Cloud, cloud_b: Cloud, start: FloatArray, voxel_m: float = 0.05
+    cloud_a: Cloud,
+    cloud_b: Cloud,
+    start: FloatArray,
+    voxel_m: float = 0.05,
+    centre: FloatArray | None = None,
+    radius_m: float = math.inf,
+    min_fitness: float = 0.0,
+    reach_m: float = 0.0,
 ) -> IcpResult:
     """Point-to-plane ICP of ``cloud_b`` (in B's map) onto ``cloud_a`` (in A's map) from ``start``,
-    the pose of B's map in A's; returns the refined pose (module docstring)."""
+    the pose of B's map in A's; returns the refined pose (module docstring). With ``centre`` (x, y
+    in A's map), only the points within ``radius_m`` of it take part: the region around the
+    meeting, where the transform is judged and where the two rovers' own drift is smallest.
+
+    A fit that moves B by at most ``reach_m`` ends with no more of B's points within the last
+    correspondence distance than lie within that distance + ``reach_m`` at the start; when that
+    share is below ``min_fitness`` the fit is not run (``IcpResult.ran`` False)."""
     import open3d as o3d
 
     reg = o3d.pipelines.registration
@@ -89,17 +112,28 @@ def refine_transform_icp(
         pcd = o3d.geometry.PointCloud(o3d.utility.Vector3dVector(points))
         return pcd.voxel_down_sample(voxel_m)
 
-    a_full = np.asarray(thinned(cloud_a.points).points)
-    b_full = np.asarray(thinned(cloud_b.points).points)
-    moved = b_full @ planar_matrix(start)[:3, :3].T + planar_matrix(start)[:3, 3]
+    a_near, b_near = cloud_a.points, cloud_b.points
+    if centre is not None and math.isfinite(radius_m):
+        a_near = a_near[np.hypot(*(a_near[:, :2] - centre[:2]).T) <= radius_m]
+        centre_in_b = (np.linalg.inv(planar_matrix(start)) @ np.array([centre[0], centre[1], 0.0, 1.0]))[:2]
+        b_near = b_near[np.hypot(*(b_near[:, :2] - centre_in_b).T) <= radius_m]
+    b_near = _placed(b_near, start)
+    a_full = np.asarray(thinned(a_near).points)
+    moved = np.asarray(thinned(b_near).points)
+    inverse_start = np.linalg.inv(planar_matrix(start))
+    b_full = moved @ inverse_start[:3, :3].T + inverse_start[:3, 3]
     a_pts = a_full[overlap_mask(a_full, moved)]
     b_pts = b_full[overlap_mask(moved, a_full)]
     if len(a_pts) < 100 or len(b_pts) < 100:
         return IcpResult(np.asarray(start, dtype=float).copy(), 0.0, math.inf, len(a_pts), len(b_pts))
     target = o3d.geometry.PointCloud(o3d.utility.Vector3dVector(a_pts))
-    target.estimate_normals(o3d.geometry.KDTreeSearchParamHybrid(radius=3.0 * voxel_m, max_nn=20))
     source = o3d.geometry.PointCloud(o3d.utility.Vector3dVector(b_pts))
     pose = np.asarray(start, dtype=float).copy()
+    if min_fitness > 0.0:
+        reach = reg.evaluate_registration(source, target, ICP_SCHEDULE[-1][0] + reach_m, planar_matrix(pose))
+        if reach.fitness < min_fitness:
+            return IcpResult(pose, float(reach.fitness), math.inf, len(a_pts), len(b_pts), ran=False)
+    target.estimate_normals(o3d.geometry.KDTreeSearchParamHybrid(radius=3.0 * voxel_m, max_nn=20))
     result = None
     for distance, iterations in ICP_SCHEDULE:
         result = reg.registration_icp(

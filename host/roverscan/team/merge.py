@@ -24,10 +24,10 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from roverscan.errors import RoverscanError
-from roverscan.slam.se2 import compose
+from roverscan.slam.se2 import compose, inverse
 from roverscan.team.camera_tag import CameraTagDetector
 from roverscan.team.graph import MapRelation, TeamPlacement, place_rovers
-from roverscan.team.icp import IcpResult, refine_transform_icp
+from roverscan.team.icp import ICP_SCHEDULE, IcpResult, refine_transform_icp
 from roverscan.team.joint_graph import JointGraph, merged_grid, optimise_team
 from roverscan.team.observations import FloatArray, PeerSighting
 from roverscan.team.relative_pose import MeetingObservations, RelativePose, estimate_relative_pose
@@ -43,6 +43,8 @@ if TYPE_CHECKING:
 # correction stays within this many standard deviations of the meeting estimate.
 ICP_MIN_FITNESS = 0.3
 ICP_MAX_MAHALANOBIS = 3.0
+# ICP runs on the clouds within this distance (m) of rover A at the meeting.
+ICP_RADIUS_M = 6.0
 # Fewest sightings (both rovers together) for a meeting estimate.
 MIN_SIGHTINGS = 3
 # Scans are searched from this long before the encounter's start to this long after its end.
@@ -97,6 +99,7 @@ class PairMeeting:
         if self.icp is not None:
             out["icp"] = {
                 "accepted": self.icp_accepted,
+                "ran": self.icp.ran,
                 "fitness": round(self.icp.fitness, 4),
                 "inlier_rmse_m": round(self.icp.inlier_rmse_m, 4)
                 if math.isfinite(self.icp.inlier_rmse_m)
@@ -210,9 +213,27 @@ def meet_pair(
         seed = run_seed_kf(a_lidar, a.slam.pose_at(last)[0], b.slam.pose_at(last)[0])
     else:
         notes.append(f"{a.rover_id}'s lidar never sighted {b.rover_id}: no seed estimate")
-    icp = refine_transform_icp(a.cloud, b.cloud, estimate.pose)
+    centre = a.slam.pose_at(np.array([stamp]))[0]
+    # The check below refuses a fit that moves B more than ICP_MAX_MAHALANOBIS σ at the meeting, and
+    # the fit's first stage pairs points no further apart than its correspondence distance.
+    sigma_m = math.sqrt(float(np.linalg.eigvalsh(estimate.covariance[:2, :2])[-1]))
+    reach = min(ICP_MAX_MAHALANOBIS * sigma_m, ICP_SCHEDULE[0][0])
+    icp = refine_transform_icp(
+        a.cloud,
+        b.cloud,
+        estimate.pose,
+        centre=centre,
+        radius_m=ICP_RADIUS_M,
+        min_fitness=ICP_MIN_FITNESS,
+        reach_m=reach,
+    )
     accepted = False
-    if icp.fitness < ICP_MIN_FITNESS:
+    if not icp.ran:
+        notes.append(
+            f"ICP not run: within {reach + ICP_SCHEDULE[-1][0]:.2f} m of the meeting estimate only "
+            f"{icp.fitness:.2f} of the overlapping points have a partner (at least {ICP_MIN_FITNESS} needed)"
+        )
+    elif icp.fitness < ICP_MIN_FITNESS:
         notes.append(f"ICP not used: the clouds overlap too little (fitness {icp.fitness:.2f})")
     else:
         delta = _at_meeting(icp.pose, b, stamp) - _at_meeting(estimate.pose, b, stamp)
@@ -342,19 +363,38 @@ def combine_team(rover_maps: list[RoverMap]) -> SurveyMap:
 
 
 # A rover whose trajectory the joint graph moved less than this from its rigid placement keeps its
-# cloud (moved by eq. 9); the others' clouds are built again from their corrected poses.
+# cloud moved rigidly (eq. 9); the others' points are moved by the graph's local correction.
 REBUILD_CORRECTION_M = 0.005
 
 
 def rebuilt_cloud(rover: RoverMap, joint: JointGraph, placement: FloatArray) -> Cloud:
-    """The rover's cloud in the survey frame from its corrected trajectory (eq. 2–4 again with
-    the joint graph's pose_at), or its own cloud moved rigidly (eq. 9) when the graph left it."""
-    from roverscan.cloud.build import build_cloud
+    """The rover's cloud in the survey frame as its corrected trajectory places it: each point is
+    moved by the joint graph's correction (survey ← rigidly placed survey frame) at the rover's
+    scan pose nearest to it in the plane — the pose it was seen from for the vertical lidar's
+    sweep, which makes up the walls — or the cloud moved rigidly (eq. 9) when the graph left the
+    rover where it was. Building the cloud again from every sample with the corrected poses
+    (eq. 2–4) gave the same wall RMSE within 0.2 cm in every built-in world (docs/team.md) and
+    cost most of the merge (new-building: 4.6 of 6.0 s CPU)."""
+    from scipy.spatial import cKDTree
 
-    if joint.largest_correction_m(rover.rover_id) < REBUILD_CORRECTION_M:
-        return transform_cloud(rover.cloud, placement)
-    cloud = build_cloud(
-        rover.streams, rover.config, joint.pose_at(rover.rover_id), voxel_m=rover.cloud.voxel_m
-    )
+    from roverscan.cloud.build import Cloud
+
+    placed_cloud = transform_cloud(rover.cloud, placement)
+    if joint.largest_correction_m(rover.rover_id) < REBUILD_CORRECTION_M or len(placed_cloud.points) == 0:
+        return placed_cloud
+    placed = compose(placement, rover.slam.poses)
+    correction = compose(joint.pose_at(rover.rover_id)(rover.slam.stamps), inverse(placed))
+    _, nearest = cKDTree(placed[:, :2]).query(placed_cloud.points[:, :2])
+    points = placed_cloud.points.copy()
+    points[:, :2] = transform_points_each(correction[nearest], placed_cloud.points[:, :2])
+    source = rover.cloud
+    cloud = Cloud(points, source.source, source.sample_counts, source.voxel_m, source.raw_samples)
     joint.rebuilt_clouds[rover.rover_id] = cloud
     return cloud
+
+
+def transform_points_each(poses: FloatArray, points: FloatArray) -> FloatArray:
+    """Each planar point (N, 2) moved by its own pose (N, 3)."""
+    c, s = np.cos(poses[:, 2]), np.sin(poses[:, 2])
+    x, y = points[:, 0], points[:, 1]
+    return np.column_stack([c * x - s * y + poses[:, 0], s * x + c * y + poses[:, 1]])
