@@ -5,9 +5,14 @@ The front end (pipeline.py) hands over every scan's pose; every ``keyframe_dista
 to the previous keyframe by the front end's relative motion (σ growing with distance and turn).
 Each new keyframe is matched against older keyframes near it in the current estimate
 (loops.py: correlative search, ICP, geometric checks); a verified match becomes a robust edge
-(Cauchy kernel) and the graph is re-optimised. Every scan's final pose is its keyframe's optimised
-pose composed with the front end's motion since that keyframe, with the disagreement at the next
-keyframe spread linearly in time over the scans between them.
+(Cauchy kernel). While the trajectory keeps re-tracing a place whose loop was just closed, a
+search is made only every ``loop_tracking_search_distance_m`` of travel (the next keyframes'
+loops would repeat the same constraint). The graph is optimised at once when a new loop says
+the estimate is off by ``map_rebuild_correction_m`` or more (the front end's map must follow),
+else in batches of ``loop_batch_size`` loops, and once more at the end (:meth:`finish`).
+Every scan's final pose is its keyframe's optimised pose composed with the front end's motion
+since that keyframe, with the disagreement at the next keyframe spread linearly in time over the
+scans between them.
 """
 
 from __future__ import annotations
@@ -18,7 +23,14 @@ import numpy as np
 from numpy.typing import NDArray
 
 from roverscan.slam.config import SlamConfig
-from roverscan.slam.loops import LoopSearchSettings, Submap, match_loop, submap_points
+from roverscan.slam.loops import (
+    LoopSearchSettings,
+    Submap,
+    match_loop,
+    scan_normals,
+    submap_normals,
+    submap_points,
+)
 from roverscan.slam.posegraph import PoseGraph
 from roverscan.slam.se2 import compose, exp_twist, log_pose, relative, wrap_angle
 
@@ -27,6 +39,23 @@ FloatArray = NDArray[np.float64]
 
 # Submaps kept for later loop searches (each a few hundred kB: field, k-d tree, normals).
 _SUBMAP_CACHE = 64
+# A loop saying the newest keyframe is off by this much heading is corrected at once (as the
+# translation by ``map_rebuild_correction_m``), matching the front end's map-rebuild threshold.
+_URGENT_TURN_RAD = float(np.radians(0.5))
+
+
+def turn_during_scan(
+    previous_pose: FloatArray, pose: FloatArray, interval_s: float, time_offsets: FloatArray
+) -> float:
+    """How far (rad) the rover turned while a scan was taken: the front end's turn rate since the
+    scan before, times the scan's duration (its samples' time span; 0 for scanners whose samples
+    carry no times). A keyframe taken in a fast turn is distorted as much as the de-skew misjudges
+    that turn; on the simulated new-building survey every loop edge whose heading was off by
+    2–4° had such a keyframe (a turn in place at 20–60°/s)."""
+    if interval_s <= 0 or len(time_offsets) == 0:
+        return 0.0
+    rate = abs(float(wrap_angle(pose[2] - previous_pose[2]))) / interval_s
+    return rate * float(np.max(time_offsets) - np.min(time_offsets))
 
 
 @dataclass(frozen=True)
@@ -50,8 +79,18 @@ class KeyframeGraph:
     points: list[FloatArray] = field(default_factory=list)
     front_poses: list[FloatArray] = field(default_factory=list)
     motions: list[FloatArray] = field(default_factory=list)  # front end's motion to the next keyframe
+    travelled: list[float] = field(default_factory=list)  # front end's path length at each keyframe
+    loop_usable: list[bool] = field(default_factory=list)  # not taken in a fast turn
+    turns: list[float] = field(default_factory=list)  # turn during each keyframe's scan (rad)
+    drawn: list[FloatArray] = field(default_factory=list)  # where the front end's map has each keyframe
     loops: list[LoopClosure] = field(default_factory=list)
     rejected_candidates: int = 0
+    loop_searches: int = 0
+    optimizations: int = 0
+    pending_loops: int = 0
+    _normals: list[FloatArray | None] = field(default_factory=list)
+    _last_search: int = -1
+    _last_search_accepted: bool = False
     _submaps: dict[int, tuple[FloatArray, Submap]] = field(default_factory=dict)
 
     def __post_init__(self) -> None:
@@ -68,39 +107,59 @@ class KeyframeGraph:
             or abs(step[2]) >= self.config.keyframe_angle_rad
         )
 
-    def add(self, scan_index: int, front_pose: FloatArray, points: FloatArray) -> int:
-        """Add a keyframe at the front end's pose with its base_link returns; returns its index."""
+    def add(self, scan_index: int, front_pose: FloatArray, points: FloatArray, turn_rad: float = 0.0) -> int:
+        """Add a keyframe at the front end's pose with its base_link returns; returns its index.
+        ``turn_rad`` is how far the rover turned while the scan was taken (:func:`turn_during_scan`):
+        beyond ``loop_max_turn_during_scan_rad`` its returns are not trusted for loop closure."""
         if self.front_poses:
             z = relative(self.front_poses[-1], front_pose)
             guess = compose(self.graph.poses[-1], z)
             node = self.graph.add_node(guess)
-            self.graph.add_edge(node - 1, node, z, self._motion_information(z))
+            turns = float(np.hypot(self.turns[-1], turn_rad))
+            self.graph.add_edge(node - 1, node, z, self._motion_information(z, turns))
             self.motions.append(z)
+            self.travelled.append(self.travelled[-1] + float(np.hypot(z[0], z[1])))
         else:
             node = self.graph.add_node(front_pose)
             self.graph.anchor(node)
+            self.travelled.append(0.0)
         self.scan_index.append(scan_index)
         self.points.append(np.asarray(points, dtype=np.float64))
+        self._normals.append(None)
+        self.loop_usable.append(bool(turn_rad <= self.config.loop_max_turn_during_scan_rad))
+        self.turns.append(float(turn_rad))
         self.front_poses.append(np.asarray(front_pose, dtype=np.float64).copy())
+        self.drawn.append(self.front_poses[-1].copy())
         return node
 
     def close_loops(self, node: int) -> bool:
-        """Search loop closures for keyframe ``node``; optimise when one is accepted. Returns
-        whether the graph changed."""
+        """Search loop closures for keyframe ``node`` when one is due; optimise when a new loop
+        disagrees with the estimate or a batch of loops is pending. Returns whether the graph
+        was optimised."""
         c = self.config
         poses = self.graph.poses
         older = node - c.loop_min_keyframe_gap
-        if older < 0 or len(self.points[node]) < 20:
+        if older < 0 or len(self.points[node]) < 20 or not self.loop_usable[node]:
             return False
         # Right after an accepted loop the graph already holds this place: the estimate is good
-        # to centimetres, so the search window shrinks (≈ 20× fewer poses to score).
-        tracking = bool(self.loops) and node - self.loops[-1].query <= 1
+        # to centimetres, so the search window shrinks (≈ 20× fewer poses to score), and while the
+        # path re-traces it a search is due only every loop_tracking_search_distance_m.
+        since_loop = self.travelled[node] - self.travelled[self.loops[-1].query] if self.loops else np.inf
+        tracking = since_loop <= c.loop_tracking_search_distance_m + c.keyframe_distance_m
+        since_search = (
+            self.travelled[node] - self.travelled[self._last_search] if self._last_search >= 0 else 0
+        )
+        if tracking and self._last_search_accepted and since_search < c.loop_tracking_search_distance_m:
+            return False
         window = (c.loop_tracking_window_m, c.loop_tracking_window_rad) if tracking else None
         distance = np.hypot(*(poses[: older + 1, :2] - poses[node, :2]).T)
         order = np.argsort(distance)
         order = order[distance[order] <= c.loop_search_radius_m]
+        usable = np.array(self.loop_usable[: older + 1], dtype=bool)
+        order = order[usable[order]]
         tried: list[int] = []
-        added = False
+        added = 0
+        urgent = False
         for candidate in order:
             if len(tried) >= c.loop_candidates_per_keyframe:
                 break
@@ -114,10 +173,27 @@ class KeyframeGraph:
                 continue
             self.graph.add_edge(int(candidate), node, match.z, match.information, robust=True)
             self.loops.append(LoopClosure(int(candidate), node, match.z, match.score, match.inlier_share))
-            added = True
-        if added:
-            self.graph.optimize(max_iterations=10)
-        return added
+            added += 1
+            # Where the loop puts the new keyframe against where the graph has it.
+            implied = relative(poses[node], compose(poses[candidate], match.z))
+            urgent |= bool(
+                np.hypot(implied[0], implied[1]) >= c.map_rebuild_correction_m
+                or abs(implied[2]) >= _URGENT_TURN_RAD
+            )
+        if tried:
+            self.loop_searches += 1
+            self._last_search = node
+            self._last_search_accepted = added > 0
+        self.pending_loops += added
+        if urgent or self.pending_loops >= c.loop_batch_size:
+            self._optimize(max_iterations=10)
+            return True
+        return False
+
+    def finish(self) -> None:
+        """The final optimisation, to convergence, once every loop is in the graph."""
+        if self.loops:
+            self._optimize(max_iterations=30)
 
     def scan_poses(
         self, scan_keyframe: NDArray[np.intp], scan_offsets: FloatArray, stamps: FloatArray
@@ -141,19 +217,86 @@ class KeyframeGraph:
         return poses
 
     def restart_front_end(self) -> FloatArray:
-        """The front end continues from the newest keyframe's optimised pose (after its map was
-        rebuilt); later motions are measured from there. Returns that pose."""
-        pose = self.graph.poses[-1]
-        self.front_poses[-1] = pose.copy()
-        return pose
+        """The front end continues from the newest keyframe's optimised pose, its map rebuilt from
+        every keyframe at its optimised pose; later motions are measured from there. Returns that
+        pose."""
+        poses = self.graph.poses
+        self.front_poses[-1] = poses[-1].copy()
+        self.drawn = list(poses)
+        return poses[-1]
+
+    def map_keyframes(self) -> list[int]:
+        """The keyframes a rebuilt map is drawn from, in order: every keyframe, except that where
+        the path passed the same place again (within ``map_keyframe_spacing_m`` and
+        ``keyframe_angle_rad`` of a newer keyframe at the optimised poses) only the newest is
+        drawn — re-traced corridors would otherwise be re-rasterised once per pass."""
+        spacing = self.config.map_keyframe_spacing_m
+        poses = self.graph.poses
+        if spacing <= 0 or len(poses) == 0:
+            return list(range(len(poses)))
+        cells = np.floor(poses[:, :2] / spacing).astype(np.int64)
+        taken: dict[tuple[int, int], list[int]] = {}
+        keep: list[int] = []
+        for k in range(len(poses) - 1, -1, -1):
+            cx, cy = int(cells[k, 0]), int(cells[k, 1])
+            duplicate = False
+            for dx in (-1, 0, 1):
+                for dy in (-1, 0, 1):
+                    for j in taken.get((cx + dx, cy + dy), ()):
+                        near = np.hypot(poses[j, 0] - poses[k, 0], poses[j, 1] - poses[k, 1]) < spacing
+                        if (
+                            near
+                            and abs(float(wrap_angle(poses[j, 2] - poses[k, 2])))
+                            < self.config.keyframe_angle_rad
+                        ):
+                            duplicate = True
+            if not duplicate:
+                taken.setdefault((cx, cy), []).append(k)
+                keep.append(k)
+        return keep[::-1]
+
+    def local_map_disagrees(self) -> bool:
+        """Whether the optimised graph moved the keyframes around the newest one (within the loop
+        search radius) against it by ``map_rebuild_correction_m`` (or turned them by as much at
+        half the lidar's range) from where the front end's map has them: then the map must be
+        rebuilt. A correction that moves the whole neighbourhood rigidly leaves the map as good as
+        it was for matching: the front end goes on in its own frame and its motions keep tying the
+        keyframes (a rebuild costs a re-rasterised fan per keyframe)."""
+        c = self.config
+        drawn = np.array(self.drawn)
+        poses = self.graph.poses
+        near = np.hypot(*(drawn[:, :2] - drawn[-1, :2]).T) <= c.loop_search_radius_m
+        in_map = relative(drawn[-1], drawn[near])
+        optimised = relative(poses[-1], poses[near])
+        moved = float(np.hypot(*(optimised[:, :2] - in_map[:, :2]).T).max())
+        turned = float(np.abs(wrap_angle(optimised[:, 2] - in_map[:, 2])).max())
+        # A heading change that moves the returns at half the lidar's range as far counts as much.
+        return (
+            moved >= c.map_rebuild_correction_m or turned * 0.5 * c.max_range_m >= c.map_rebuild_correction_m
+        )
 
     # --- internals ---
+    def _optimize(self, max_iterations: int) -> None:
+        self.graph.optimize(max_iterations=max_iterations)
+        self.optimizations += 1
+        self.pending_loops = 0
+
+    def _keyframe_normals(self, keyframe: int) -> FloatArray:
+        normals = self._normals[keyframe]
+        if normals is None:
+            normals = self._normals[keyframe] = scan_normals(self.points[keyframe])
+        return normals
+
     def _submap(self, centre: int, poses: FloatArray) -> Submap:
         """The submap around keyframe ``centre`` at the current poses; a cached one is reused
         while its keyframes keep their relative poses (within 5 mm and 0.1°)."""
         half = self.config.submap_half_keyframes
-        members = range(max(centre - half, 0), min(centre + half + 1, len(self.points)))
-        frames = relative(poses[centre], poses[list(members)])
+        members = [
+            m
+            for m in range(max(centre - half, 0), min(centre + half + 1, len(self.points)))
+            if self.loop_usable[m]
+        ]
+        frames = relative(poses[centre], poses[members])
         cached = self._submaps.get(centre)
         if cached is not None:
             stored_frames, submap = cached
@@ -163,17 +306,22 @@ class KeyframeGraph:
                 turned = float(np.abs(wrap_angle(change[:, 2])).max())
                 if moved < 0.005 and turned < 0.0017:
                     return submap
-        points = submap_points(
-            [self.points[m] for m in members], poses[list(members)], centre - members.start
-        )
-        submap = Submap(points, self.settings)
+        member_poses = poses[members]
+        at = members.index(centre)
+        points = submap_points([self.points[m] for m in members], member_poses, at)
+        normals = submap_normals([self._keyframe_normals(m) for m in members], member_poses, at)
+        submap = Submap(points, self.settings, normals)
         self._submaps.pop(centre, None)
         self._submaps[centre] = (frames, submap)
         while len(self._submaps) > _SUBMAP_CACHE:
             self._submaps.pop(next(iter(self._submaps)))
         return submap
 
-    def _motion_information(self, z: FloatArray) -> FloatArray:
+    def _motion_information(self, z: FloatArray, turn_during_scans_rad: float = 0.0) -> FloatArray:
+        """Information of the front end's motion ``z`` between keyframes. A keyframe scanned in a
+        turn adds its turn during the scan to the heading σ: the de-skew of a fast turn is off by
+        up to that much (simulated new-building: 2–5° heading errors at 17–60°/s turns in place
+        against a σ of 0.2–0.35° without it)."""
         c = self.config
         distance = float(np.hypot(z[0], z[1]))
         sigma_t = max(c.keyframe_sigma_translation_per_m * distance, c.keyframe_sigma_translation_min_m)
@@ -181,4 +329,5 @@ class KeyframeGraph:
             c.keyframe_sigma_rotation_per_m * distance + c.keyframe_sigma_rotation_per_rad * abs(float(z[2])),
             c.keyframe_sigma_rotation_min_rad,
         )
+        sigma_r = float(np.hypot(sigma_r, turn_during_scans_rad))
         return np.diag([1.0 / sigma_t**2, 1.0 / sigma_t**2, 1.0 / sigma_r**2])

@@ -156,6 +156,21 @@ class SlamConfig(BaseModel):
         "whose loop was accepted (the graph's estimate there is already good).",
     )
     loop_tracking_window_rad: Positive = Field(default=0.07, description="… and in heading.")
+    loop_tracking_search_distance_m: NonNegative = Field(
+        default=0.9,
+        description="While the path re-traces a place whose loop was just closed, a loop search is "
+        "made only after this much travel since the last accepted one (0: at every keyframe).",
+    )
+    loop_max_turn_during_scan_rad: NonNegative = Field(
+        default=0.035,
+        description="Keyframes whose scan was taken while the rover turned more than this (2°) are "
+        "left out of loop closure (de-skew errors in a fast turn bend their returns).",
+    )
+    loop_batch_size: Annotated[int, Field(ge=1)] = Field(
+        default=8,
+        description="Loops that agree with the estimate (within map_rebuild_correction_m) are "
+        "optimised together once this many are pending; a disagreeing loop is optimised at once.",
+    )
     submap_half_keyframes: Annotated[int, Field(ge=0)] = Field(
         default=3, description="A candidate's submap holds it and this many keyframes either side."
     )
@@ -165,10 +180,17 @@ class SlamConfig(BaseModel):
     loop_window_rad: Positive = Field(
         default=0.26, description="Half-width of the correlative search window in heading."
     )
+    map_keyframe_spacing_m: NonNegative = Field(
+        default=0.2,
+        description="A rebuilt map draws only the newest of the keyframes closer than this (and "
+        "keyframe_angle_rad) to each other at the optimised poses; 0 draws every keyframe.",
+    )
     map_rebuild_correction_m: Positive = Field(
-        default=0.03,
-        description="When an optimisation moves the newest keyframe this far (or 0.5°), the front "
-        "end's map is rebuilt from the corrected keyframes and the front end continues from there.",
+        default=0.12,
+        description="When an optimisation moves the keyframes near the newest one this far against it "
+        "(or turns them by as much at half the lidar's range) from where the front end's map has them, "
+        "the map is rebuilt from the corrected keyframes and the front end continues from there; a new "
+        "loop disagreeing with the estimate by this much is optimised at once.",
     )
 
     @model_validator(mode="after")

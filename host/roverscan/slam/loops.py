@@ -44,7 +44,9 @@ class LoopSearchSettings:
     window_rad: float = 0.26
     angle_step_rad: float = 0.035
     max_scan_points: int = 400
-    icp_iterations: int = 12
+    icp_iterations: int = 8
+    # A refinement stage ends when a step moves the pose less than this (m, and rad).
+    icp_convergence: float = 5e-4
     min_inlier_share: float = 0.65
     max_inlier_rms_m: float = 0.04
     min_score: float = 0.45
@@ -70,8 +72,12 @@ class LoopMatch:
 class Submap:
     """Returns of a few keyframes in one frame, as a likelihood field and a k-d tree with normals."""
 
-    def __init__(self, points: FloatArray, settings: LoopSearchSettings) -> None:
-        """``points`` (N, 2) in the submap's frame."""
+    def __init__(
+        self, points: FloatArray, settings: LoopSearchSettings, normals: FloatArray | None = None
+    ) -> None:
+        """``points`` (N, 2) in the submap's frame; ``normals`` (N, 2) their surface normals when
+        known (:func:`scan_normals` of each keyframe, moved rigidly), else estimated here from
+        the points' nearest neighbours (unordered points, an occupancy grid's cells)."""
         self.settings = settings
         res = settings.field_resolution_m
         margin = settings.window_m + 0.5
@@ -84,7 +90,7 @@ class Submap:
         self.field = np.exp(-0.5 * (distance / settings.field_sigma_m) ** 2).astype(np.float32)
         self.points = points
         self.tree = cKDTree(points)
-        self.normals = _normals(points, self.tree)
+        self.normals = _normals(points, self.tree) if normals is None else normals
 
     def correlative_search(
         self, scan: FloatArray, guess: FloatArray, window: tuple[float, float] | None = None
@@ -141,8 +147,14 @@ class Submap:
         s = self.settings
         pose = pose.copy()
         hessian = np.zeros((3, 3))
-        for iteration in range(s.icp_iterations):
-            max_distance = 0.15 if iteration < s.icp_iterations // 2 else 0.05
+        # Two stages of at most half the iterations each: wide correspondences (0.15 m) from the
+        # correlative peak, then tight ones (0.05 m); each stage ends once a step is below
+        # icp_convergence, far below the 0.1 m / 2° grid of the search it starts from.
+        stage_iterations = max(s.icp_iterations // 2, 1)
+        stage, stage_iteration = 0, 0
+        while stage < 2:
+            max_distance = 0.15 if stage == 0 else 0.05
+            stage_iteration += 1
             moved = transform_points(pose, scan)
             distance, index = self.tree.query(moved, distance_upper_bound=max_distance)
             ok = np.isfinite(distance)
@@ -159,8 +171,8 @@ class Submap:
             step = np.linalg.solve(hessian + np.eye(3) * 1e-6, -jacobian.T @ residual)
             pose = pose + step
             pose[2] = float(wrap_angle(pose[2]))
-            if np.abs(step).max() < 1e-5 and iteration >= s.icp_iterations // 2:
-                break
+            if np.abs(step).max() < s.icp_convergence or stage_iteration >= stage_iterations:
+                stage, stage_iteration = stage + 1, 0
         moved = transform_points(pose, scan)
         distance, _ = self.tree.query(moved, distance_upper_bound=0.05)
         ok = np.isfinite(distance)
@@ -205,6 +217,17 @@ def submap_points(keyframe_points: list[FloatArray], poses: FloatArray, centre: 
     return np.concatenate([transform_points(f, p) for f, p in zip(frames, keyframe_points, strict=True)])
 
 
+def submap_normals(keyframe_normals: list[FloatArray], poses: FloatArray, centre: int) -> FloatArray:
+    """The keyframes' return normals (:func:`scan_normals`) rotated into keyframe ``centre``'s
+    frame, in the order of :func:`submap_points`."""
+    turns = wrap_angle(poses[:, 2] - poses[centre, 2])
+    rotated = []
+    for turn, n in zip(turns, keyframe_normals, strict=True):
+        c, s = np.cos(turn), np.sin(turn)
+        rotated.append(np.stack([c * n[:, 0] - s * n[:, 1], s * n[:, 0] + c * n[:, 1]], axis=-1))
+    return np.concatenate(rotated)
+
+
 def _information_in_measurement_frame(information: FloatArray, z: FloatArray) -> FloatArray:
     """The ICP Hessian is on the query's pose in the candidate's frame; the pose graph's error is
     e = diag(R_zᵀ, 1)(q − z) (posegraph module), so its information is B Ω Bᵀ with B = diag(R_zᵀ, 1)."""
@@ -212,6 +235,28 @@ def _information_in_measurement_frame(information: FloatArray, z: FloatArray) ->
     rotation = np.array([[c, s, 0.0], [-s, c, 0.0], [0.0, 0.0, 1.0]])
     rotated = rotation @ information @ rotation.T
     return 0.5 * (rotated + rotated.T)
+
+
+def scan_normals(points: FloatArray, half_window: int = 3, max_gap_m: float = 0.3) -> FloatArray:
+    """Unit surface normals of one scan's returns (N, 2, in beam order) from the scatter of each
+    return's neighbours along the scan (±``half_window`` returns, those within ``max_gap_m`` of
+    it), as point-to-line ICP takes them from the reference scan (Censi 2008). Computed once per
+    keyframe and moved with it, so a submap needs no neighbour search of its own."""
+    count = len(points)
+    if count < 2:
+        return np.tile(np.array([[1.0, 0.0]]), (count, 1))
+    offsets = np.arange(-half_window, half_window + 1)
+    index = np.clip(np.arange(count)[:, None] + offsets[None, :], 0, count - 1)
+    patch = points[index] - points[:, None, :]
+    near = (np.hypot(patch[..., 0], patch[..., 1]) <= max_gap_m).astype(np.float64)
+    weight = near.sum(axis=1, keepdims=True)
+    mean = np.einsum("nk,nkd->nd", near, patch) / weight
+    centred = (patch - mean[:, None, :]) * near[..., None]
+    sxx = np.einsum("nk,nk->n", centred[..., 0], centred[..., 0])
+    syy = np.einsum("nk,nk->n", centred[..., 1], centred[..., 1])
+    sxy = np.einsum("nk,nk->n", centred[..., 0], centred[..., 1])
+    direction = 0.5 * np.arctan2(2.0 * sxy, sxx - syy)
+    return np.stack([-np.sin(direction), np.cos(direction)], axis=-1)
 
 
 def _normals(points: FloatArray, tree: cKDTree, neighbours: int = 6) -> FloatArray:

@@ -19,7 +19,7 @@ from numpy.typing import ArrayLike, NDArray
 from roverscan.config.rover import Mount
 from roverscan.errors import RoverscanError
 from roverscan.session.records import LaserScan, Odometry
-from roverscan.slam.backend import KeyframeGraph, LoopClosure
+from roverscan.slam.backend import KeyframeGraph, LoopClosure, turn_during_scan
 from roverscan.slam.config import SlamConfig
 from roverscan.slam.deskew import (
     ScanPoints,
@@ -356,12 +356,10 @@ def run_slam(
         # 5. Back end: keyframes, loop closures, and a rebuilt map after a large correction.
         if keyframes is not None:
             if keyframes.is_due(pose) and len(points):
-                node = keyframes.add(k, pose, points)
+                turn = turn_during_scan(poses[k - 1], pose, stamps[k] - stamps[k - 1], scan.time_offsets)
+                node = keyframes.add(k, pose, points, turn)
                 keyframe_beams.append((scan_points.beam_order, scan_points.sample_count))
-                before = keyframes.graph.poses[node]
-                if keyframes.close_loops(node) and _corrected_enough(
-                    before, keyframes.graph.poses[node], config
-                ):
+                if keyframes.close_loops(node) and keyframes.local_map_disagrees():
                     pose = keyframes.restart_front_end()
                     poses[k] = pose
                     levels = rebuilt_map(config, keyframes, keyframe_beams, mount)
@@ -380,11 +378,12 @@ def run_slam(
     keyframe_scans = np.zeros(0, dtype=np.intp)
     loops: list[LoopClosure] = []
     if keyframes is not None and keyframes.front_poses:
+        keyframes.finish()
         poses = keyframes.scan_poses(scan_keyframe, scan_offsets, stamps)
         keyframe_scans = np.array(keyframes.scan_index, dtype=np.intp)
         loops = keyframes.loops
-        if loops:
-            levels = rebuilt_map(config, keyframes, keyframe_beams, mount)
+        if loops:  # only the finest level is handed on
+            levels = rebuilt_map(config.model_copy(update={"levels": 1}), keyframes, keyframe_beams, mount)
     return SlamResult(
         stamps=stamps,
         poses=poses,
@@ -435,18 +434,14 @@ def rebuilt_map(
     beams: list[tuple[NDArray[np.intp], int]],
     mount: FloatArray,
 ) -> list[LogOddsGrid]:
-    """The map made again from every keyframe at its optimised pose."""
+    """The map made again from the keyframes at their optimised poses (where the path passed a
+    place several times, only the newest keyframe there: ``KeyframeGraph.map_keyframes``)."""
     poses = keyframes.graph.poses
     levels = new_map_levels(config, (float(poses[0, 0]), float(poses[0, 1])))
-    for pose, points, (beam_order, sample_count) in zip(poses, keyframes.points, beams, strict=True):
-        update_map(levels, pose, points, beam_order, sample_count, mount)
+    for k in keyframes.map_keyframes():
+        beam_order, sample_count = beams[k]
+        update_map(levels, poses[k], keyframes.points[k], beam_order, sample_count, mount)
     return levels
-
-
-def _corrected_enough(before: FloatArray, after: FloatArray, config: SlamConfig) -> bool:
-    moved = float(np.hypot(after[0] - before[0], after[1] - before[1]))
-    turned = abs(float(wrap_angle(after[2] - before[2])))
-    return moved >= config.map_rebuild_correction_m or turned >= np.radians(0.5)
 
 
 def _moved_enough(last: FloatArray | None, pose: FloatArray, config: SlamConfig) -> bool:
