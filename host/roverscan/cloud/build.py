@@ -26,8 +26,8 @@ from roverscan.cloud.transforms import (
     lidar_to_base,
     vertical_points_in_horizontal_frame,
 )
-from roverscan.cloud.voxel import voxel_downsample
-from roverscan.config.rover import RoverConfig
+from roverscan.cloud.voxel import best_measurements, range_sigma, voxel_downsample
+from roverscan.config.rover import LidarSpec, RoverConfig
 from roverscan.errors import RoverscanError
 from roverscan.progress import ProgressCallback
 from roverscan.session.records import LaserScan, RoverStreams
@@ -42,6 +42,14 @@ class PointSource(IntEnum):
     HORIZONTAL = 0
     VERTICAL = 1
 
+
+# Far samples are dropped where their ray meets better samples in cells of this size
+# (``best_measurements``): at 5 cm a door's jamb face shared cells with the wall's far samples
+# beside the corner and cut 2–3 cm off each side of the wall (corridor doors +5.5 cm); 2.5 cm
+# filters the walls as well (corridor wall RMSE 1.18 cm either way, seed 7, earlier SLAM).
+BEST_OF_CELL_M = 0.025
+# Samples within this factor of the lidar's near-range σ count as precise (0.5 mm → 2 mm).
+PRECISE_SIGMA_FACTOR = 4.0
 
 # Colours written to PLY files per source lidar (RGB, 0–1).
 SOURCE_COLOURS = np.array([[0.85, 0.25, 0.20], [0.20, 0.45, 0.85]])
@@ -126,16 +134,24 @@ class Cloud:
 
 
 def _scan_samples(
-    scans: Sequence[LaserScan], to_lidar_frame: Callable[[FloatArray, FloatArray], FloatArray]
-) -> tuple[list[FloatArray], list[FloatArray]]:
-    points, times = [], []
+    scans: Sequence[LaserScan],
+    to_lidar_frame: Callable[[FloatArray, FloatArray], FloatArray],
+    spec: LidarSpec,
+) -> tuple[list[FloatArray], list[FloatArray], list[FloatArray], list[FloatArray]]:
+    """Each scan's valid samples and the lidar's origin (both in the horizontal lidar's frame),
+    their times and their range noise (1 σ)."""
+    points, origins, times, sigmas = [], [], [], []
     for scan in scans:
         ok = scan.valid
         if not ok.any():
             continue
         points.append(to_lidar_frame(scan.ranges[ok], scan.angles[ok]))
+        origins.append(to_lidar_frame(np.zeros(int(ok.sum())), scan.angles[ok]))
         times.append(scan.sample_times[ok])
-    return points, times
+        sigmas.append(
+            range_sigma(scan.ranges[ok], spec.near_sigma_m, spec.near_limit_m, spec.far_sigma_fraction)
+        )
+    return points, origins, times, sigmas
 
 
 def build_cloud(
@@ -144,11 +160,14 @@ def build_cloud(
     pose_at: PoseAt,
     voxel_m: float = 0.02,
     progress: ProgressCallback | None = None,
+    best_of_cell_m: float = BEST_OF_CELL_M,
 ) -> Cloud:
     """Build one rover's map-frame cloud from both lidars, each sample placed with its own pose.
 
     ``pose_at(times (M,)) -> (M, 3)`` gives base_link's map pose (x, y, yaw) at any time, e.g.
     interpolated from the SLAM trajectory; samples whose pose is not finite are dropped.
+    Where a surface was seen from near and from far, only its best measurements are kept
+    (``best_measurements`` on cells of ``best_of_cell_m``; ≤ 0 keeps every sample).
     ``voxel_m`` ≤ 0 keeps every sample. ``progress(label, fraction)`` is told how far the build is.
     """
     label = f"cloud {streams.rover_id}"
@@ -157,8 +176,12 @@ def build_cloud(
     def vertical(r: FloatArray, a: FloatArray) -> FloatArray:
         return vertical_points_in_horizontal_frame(r, a, vmount)
 
-    h_points, h_times = _scan_samples(streams.horizontal_scans, horizontal_points)  # S_1
-    v_points, v_times = _scan_samples(streams.vertical_scans, vertical)  # S_2T, eq. 2
+    h_points, h_origins, h_times, h_sigmas = _scan_samples(
+        streams.horizontal_scans, horizontal_points, rover.horizontal_lidar.spec
+    )  # S_1
+    v_points, v_origins, v_times, v_sigmas = _scan_samples(
+        streams.vertical_scans, vertical, rover.vertical_lidar.spec
+    )  # S_2T, eq. 2
     if progress:
         progress(label, 0.25)
     n_h = sum(len(p) for p in h_points)
@@ -170,6 +193,7 @@ def build_cloud(
         )
     combined = np.concatenate(h_points + v_points)  # S_C, eq. 3
     times = np.concatenate(h_times + v_times)
+    sigmas = np.concatenate(h_sigmas + v_sigmas)
     source = np.concatenate(
         [np.full(n_h, PointSource.HORIZONTAL, np.uint8), np.full(n_v, PointSource.VERTICAL, np.uint8)]
     )
@@ -191,13 +215,22 @@ def build_cloud(
         progress(label, 0.5)
     in_map = base_to_map(in_base[has_pose], poses[has_pose])  # S_G, eq. 4
     source = source[has_pose]
+    raw_samples = len(in_map)
+    if best_of_cell_m > 0:
+        origins = lidar_to_base(np.concatenate(h_origins + v_origins), rover.horizontal_lidar.mount)
+        origins = base_to_map(origins[has_pose], poses[has_pose])
+        precise = PRECISE_SIGMA_FACTOR * max(
+            rover.horizontal_lidar.spec.near_sigma_m, rover.vertical_lidar.spec.near_sigma_m
+        )
+        best = best_measurements(in_map, origins, sigmas[has_pose], precise, best_of_cell_m)
+        in_map, source = in_map[best], source[best]
     if progress:
         progress(label, 0.75)
     if voxel_m > 0:
         pts, src, counts = voxel_downsample(in_map, source, voxel_m)
-        cloud = Cloud(pts, src, counts, voxel_m, len(in_map))
+        cloud = Cloud(pts, src, counts, voxel_m, raw_samples)
     else:
-        cloud = Cloud(in_map, source, np.ones(len(in_map), np.int64), 0.0, len(in_map))
+        cloud = Cloud(in_map, source, np.ones(len(in_map), np.int64), 0.0, raw_samples)
     if progress:
         progress(label, 1.0)
     return cloud

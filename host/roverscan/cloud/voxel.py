@@ -53,3 +53,77 @@ def voxel_downsample(
     for axis in range(3):
         averaged[:, axis] = np.bincount(inverse, weights=p[:, axis] * w, minlength=m) / totals
     return averaged, (unique_keys % 256).astype(np.uint8), np.rint(totals).astype(np.int64)
+
+
+def range_sigma(
+    ranges: FloatArray, near_sigma_m: float, near_limit_m: float, far_fraction: float
+) -> FloatArray:
+    """The RPLidar's distance noise (1 σ) at each range, from its datasheet (``LidarSpec``):
+    ``near_sigma_m`` below ``near_limit_m``, ``far_fraction`` of the range beyond."""
+    r = np.asarray(ranges, dtype=np.float64)
+    return np.where(r < near_limit_m, near_sigma_m, far_fraction * r)
+
+
+def best_measurements(
+    points: FloatArray,
+    origins: FloatArray,
+    sigma: FloatArray,
+    precise_sigma_m: float,
+    cell_m: float = 0.05,
+    reach_sigmas: float = 3.0,
+    steps: int = 25,
+    chunk: int = 100_000,
+) -> NDArray[np.bool_]:
+    """Which samples to keep so that a surface seen from near is not blurred by its far samples.
+
+    An RPLidar's range noise grows with range (±0.5 mm below 1.5 m, 1 % beyond: ±4 cm at 4 m)
+    and lies along the ray. The samples are ranked by their σ in classes: precise (σ up to
+    ``precise_sigma_m``), then classes doubling in σ from there. A sample is dropped when, within
+    ±``reach_sigmas`` σ of it along its own ray (``origins`` are the lidar's positions at each
+    sample), a cell of ``cell_m`` holds precise samples or samples two classes better: the same
+    surface was measured there at least 2–4 times as precisely, and this sample only scatters
+    about it. A surface seen
+    only from far keeps its best samples, whatever their range, and a sample is never judged by
+    a different surface beside it, only by one along its ray.
+    """
+    p = np.asarray(points, dtype=np.float64)
+    o = np.asarray(origins, dtype=np.float64)
+    s = np.asarray(sigma, dtype=np.float64)
+    keep = np.ones(len(p), dtype=bool)
+    if len(p) == 0:
+        return keep
+    if not (cell_m > 0 and precise_sigma_m > 0):
+        raise RoverscanError(
+            f"best-measurement cell and precise σ must be positive, not {cell_m} m, {precise_sigma_m} m"
+        )
+    # Class 0: precise; class k ≥ 1: σ in (precise · 2^(k−1)·5, precise · 2^k·5], so the first
+    # far class starts where the lidar's far noise does (about 10 × the near σ).
+    ratio = np.maximum(s / (5.0 * precise_sigma_m), 1e-12)
+    rank = np.where(s <= precise_sigma_m, 0, 1 + np.maximum(np.ceil(np.log2(ratio)), 0)).astype(np.int64)
+    if rank.min() == rank.max():
+        return keep
+    margin = reach_sigmas * float(s.max()) + cell_m
+    lo = p.min(axis=0) - margin
+    dims = np.floor((p.max(axis=0) + margin - lo) / cell_m).astype(np.int64) + 1
+    if float(np.prod(dims.astype(np.float64))) >= 2.0**62:
+        raise RoverscanError(f"cloud spans {dims.tolist()} cells of {cell_m} m: too large for one grid")
+
+    def cell_keys(q: FloatArray) -> NDArray[np.int64]:
+        c = np.floor((q - lo) / cell_m).astype(np.int64)
+        return np.asarray((c[..., 0] * dims[1] + c[..., 1]) * dims[2] + c[..., 2], dtype=np.int64)
+
+    keys_all = cell_keys(p)
+    offsets = np.linspace(-reach_sigmas, reach_sigmas, steps)
+    classes = np.unique(rank)
+    for k in classes[1:]:
+        better_cells = np.unique(keys_all[rank <= max(k - 2, 0)])
+        members = np.flatnonzero(rank == k)
+        for start in range(0, len(members), chunk):
+            idx = members[start : start + chunk]
+            ray = p[idx] - o[idx]
+            ray /= np.maximum(np.linalg.norm(ray, axis=1), 1e-9)[:, None]
+            along = offsets[:, None, None] * (s[idx, None] * ray)[None]  # (steps, m, 3)
+            keys = cell_keys(p[idx][None] + along)
+            at = np.minimum(np.searchsorted(better_cells, keys), len(better_cells) - 1)
+            keep[idx] = ~(better_cells[at] == keys).any(axis=0)
+    return keep
