@@ -61,7 +61,9 @@ class SegmentationParams:
     min_plane_fraction: float = 0.001  # of the whole cloud; the larger of the two limits applies
     stop_remaining_fraction: float = 0.002
     max_planes: int = 80
-    max_failed_attempts: int = 5  # RANSAC planes in a row without a large enough connected patch
+    # RANSAC planes in a row without a large enough connected patch before the search ends: walls seen
+    # only from far (academic block end walls, 11 m) come after up to ~10 such (5 lost them).
+    max_failed_attempts: int = 12
     connectivity_cell_m: float = 0.1  # grid in the plane on which inliers must connect
     min_patch_points: int = 50  # inliers of one connected patch, to be a surface
     horizontal_tolerance_deg: float = 10.0

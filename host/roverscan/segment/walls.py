@@ -57,6 +57,8 @@ class WallParams:
     reveal_min_depth_m: float = 0.04  # points this far behind the face are on a reveal, head or sill
     reveal_search_m: float = 0.12  # a head's (sill's) points within this of the face's estimate
     reveal_min_points: int = 10
+    jamb_window_m: float = 0.02  # a door's jamb face: the densest window of this width ...
+    jamb_min_share: float = 0.3  # ... holding at least this share of the points near the jamb
 
 
 @dataclass
@@ -169,24 +171,40 @@ def _line_spacing(u: FloatArray, max_spacing_m: float = 0.1) -> float:
     return float(np.median(gaps)) if gaps.size else 0.0
 
 
-def _jamb(u: FloatArray, z: FloatArray, inward: float, fallback: float) -> float:
+# Points of one vertical scan line lie within this width along the wall (range noise, slant).
+LINE_WIDTH_M = 0.015
+
+
+def _jamb(
+    u: FloatArray, z: FloatArray, inward: float, fallback: float, through_u: FloatArray | None = None
+) -> float:
     """The jamb's position along the wall from the wall points beside it.
 
     The horizontal lidar's row (one height, far denser than any other) sweeps the jamb at a
     fraction of a line spacing: its innermost point is the jamb. Otherwise the jamb lies between
-    the last vertical scan line on the wall and the first one through the opening: half a line
-    spacing beyond the innermost wall point, on average.
+    the last vertical scan line on the wall beside the opening and the first line that passes
+    through it (seen on the lintel above, or the wall below a sill: ``through_u``); the midpoint
+    of the two is unbiased, with an error within half the local line spacing. Without a line
+    seen through the opening, half the median line spacing beyond the innermost wall line.
     """
     if u.size == 0:
         return fallback
-    rows = np.round(z / 0.05).astype(np.int64)
+    rows = np.round(z / 0.01).astype(np.int64)  # the row is level within millimetres
     values, counts = np.unique(rows, return_counts=True)
     densest = int(np.argmax(counts))
     if counts.size > 3 and counts[densest] > 4 * np.median(counts):
         row = u[rows == values[densest]]
         return float(row.max() if inward > 0 else row.min())
-    edge = float(u.max() if inward > 0 else u.min())
-    return edge + inward * 0.5 * _line_spacing(u)
+    inner = u * inward
+    edge = float(inner.max())
+    last = float(inner[inner > edge - LINE_WIDTH_M].mean())  # the innermost line on the wall
+    if through_u is not None and through_u.size:
+        through = through_u * inward
+        ahead = through[through > last + LINE_WIDTH_M]
+        if ahead.size and ahead.min() - last < 0.1:
+            first = float(ahead[ahead < ahead.min() + LINE_WIDTH_M].mean())  # the first line through
+            return 0.5 * (last + first) * inward
+    return edge * inward + inward * 0.5 * _line_spacing(u)
 
 
 def _find_openings(
@@ -237,8 +255,14 @@ def _find_openings(
         band = (z - z0 > bottom + p.jamb_margin_m) & (z - z0 < top - p.jamb_margin_m)
         left = band & (u < lo_u + cell) & (u > lo_u - 0.5)
         right = band & (u > hi_u - cell) & (u < hi_u + 0.5)
-        u_start = _jamb(u[left], z[left], +1.0, lo_u)
-        u_end = _jamb(u[right], z[right], -1.0, hi_u)
+        # Points of the scan lines through the opening: on the lintel above it, below a sill.
+        off_band = (
+            ((z - z0 > top + 0.5 * cell) | ((z - z0 < bottom - 0.5 * cell) & (z - z0 > 0.3)))
+            & (u > lo_u - 0.5)
+            & (u < hi_u + 0.5)
+        )
+        u_start = _jamb(u[left], z[left], +1.0, lo_u, u[off_band & (u > lo_u - cell)])
+        u_end = _jamb(u[right], z[right], -1.0, hi_u, u[off_band & (u < hi_u + cell)])
         between = (u > u_start + p.jamb_margin_m) & (u < u_end - p.jamb_margin_m)
         above = z[between & (z - z0 >= top - cell)] - z0
         head = float(above.min()) if above.size else top
@@ -249,6 +273,27 @@ def _find_openings(
         openings.append(Opening("door" if is_door else "window", u_start, u_end, sill, head))
     openings.sort(key=lambda o: o.u_start_m)
     return openings
+
+
+def _jamb_face(u: FloatArray, p: WallParams) -> float | None:
+    """Where a door's jamb face lies along the wall, from the points inside the wall near it.
+
+    The jamb face is perpendicular to the wall: its points pile up at one u, within the range
+    noise, wherever the horizontal lidar swept it (a door the rover drove through or passed
+    close by). Points of the room behind the wall, or of the wall's far face, spread evenly.
+    The face is the median of the densest ``jamb_window_m`` of points when that window holds
+    at least ``jamb_min_share`` of them (and ``reveal_min_points``); otherwise None: no face seen.
+    """
+    if u.size < p.reveal_min_points:
+        return None
+    s = np.sort(u)
+    half = 0.5 * p.jamb_window_m
+    counts = np.searchsorted(s, s + half, side="right") - np.searchsorted(s, s - half, side="left")
+    densest = int(np.argmax(counts))
+    if counts[densest] < max(p.reveal_min_points, p.jamb_min_share * u.size):
+        return None
+    centre = s[densest]
+    return float(np.median(s[np.abs(s - centre) <= half]))
 
 
 def _refine_with_reveals(
@@ -273,12 +318,12 @@ def _refine_with_reveals(
             low = (depth > p.reveal_min_depth_m) & (z > 0.05) & (z < opening.head_m - p.jamb_margin_m)
             for side in ("start", "end"):
                 edge = opening.u_start_m if side == "start" else opening.u_end_m
-                jamb = u[low & (np.abs(u - edge) < p.reveal_search_m)]
-                if jamb.size >= p.reveal_min_points:
+                face = _jamb_face(u[low & (np.abs(u - edge) < p.reveal_search_m)], p)
+                if face is not None:
                     if side == "start":
-                        opening.u_start_m = float(np.median(jamb))
+                        opening.u_start_m = face
                     else:
-                        opening.u_end_m = float(np.median(jamb))
+                        opening.u_end_m = face
         if opening.kind == "window":
             sill = z[inside & (np.abs(z - opening.sill_m) < p.reveal_search_m)]
             if sill.size >= p.reveal_min_points:
