@@ -56,6 +56,9 @@ class MeasureParams:
     min_wall_support_fraction: float = 0.005  # of the best-supported wall's inliers
     family_tolerance_deg: float = 5.0  # a wall belongs to a family within this angle
     min_separation_m: float = 0.3  # opposing walls closer than this are the same wall
+    # Parallel planes this close behind/in front of the outermost wall, overlapping it, are the
+    # same surface split by range noise (a wall seen from 10 m: σ 10 cm against an 8 cm band).
+    same_surface_m: float = 0.2
     # A bounding wall is no rougher than this many times the best-supported wall, plus an allowance:
     # a "plane" gathered from perpendicular faces (a window's sill and reveals) is as thick as
     # its band, a wall is as thick as the range noise.
@@ -113,15 +116,58 @@ def wall_families(walls: list[Plane], params: MeasureParams | None = None) -> tu
     return families
 
 
-def _outermost_pair(family: _Family, params: MeasureParams) -> tuple[Plane, Plane] | None:
+def _outer_group(family: _Family, outermost: Plane, outward: float, params: MeasureParams) -> list[Plane]:
+    """The outermost wall with the parallel planes of the same surface beside it.
+
+    A wall seen only from far (range noise of several centimetres) is extracted as two or three
+    parallel planes a few band widths apart, one of them often behind the surface: the planes
+    within ``same_surface_m`` of the outermost one, overlapping it along the wall, are one surface.
+    """
+    along = np.cross(np.array([0.0, 0.0, 1.0]), family.direction)
+    base = float(outermost.centroid @ family.direction)
+
+    def span(w: Plane) -> tuple[float, float]:
+        c = float(w.centroid @ along)
+        return c - 0.5 * w.size_m[0], c + 0.5 * w.size_m[0]
+
+    lo0, hi0 = span(outermost)
+    group = []
+    for w in family.walls:
+        inward = (base - float(w.centroid @ family.direction)) * outward
+        lo, hi = span(w)
+        overlap = min(hi, hi0) - max(lo, lo0)
+        if 0.0 <= inward <= params.same_surface_m and overlap >= 0.3 * min(hi - lo, hi0 - lo0):
+            group.append(w)
+    return group
+
+
+def _group_position(group: list[Plane], direction: np.ndarray) -> tuple[Plane, float]:
+    """The best-supported plane of a group and the support-weighted mean offset of the group's
+    planes from it along ``direction`` (metres)."""
+    best = max(group, key=lambda w: len(w.inliers))
+    sign = 1.0 if float(best.normal @ direction) >= 0 else -1.0
+    weights = np.array([len(w.inliers) for w in group], dtype=float)
+    shifts = np.array([sign * float(best.signed_distance(w.centroid[None])[0]) for w in group])
+    return best, float(weights @ shifts / weights.sum())
+
+
+def _outermost_pair(family: _Family, params: MeasureParams) -> tuple[Plane, Plane, float] | None:
+    """The outermost walls of a family and the distance between their surfaces.
+
+    Each end is the outermost wall together with the parallel planes of its surface
+    (``_outer_group``), placed at their support-weighted mean; the distance is that of the two
+    ends' best-supported planes (``plane_distance``), corrected by the groups' mean offsets.
+    """
     if len(family.walls) < 2:
         return None
     positions = [float(w.centroid @ family.direction) for w in family.walls]
-    lo = family.walls[int(np.argmin(positions))]
-    hi = family.walls[int(np.argmax(positions))]
     if max(positions) - min(positions) < params.min_separation_m:
         return None
-    return lo, hi
+    lo_group = _outer_group(family, family.walls[int(np.argmin(positions))], -1.0, params)
+    hi_group = _outer_group(family, family.walls[int(np.argmax(positions))], +1.0, params)
+    lo, lo_shift = _group_position(lo_group, family.direction)
+    hi, hi_shift = _group_position(hi_group, family.direction)
+    return lo, hi, plane_distance(lo, hi) + hi_shift - lo_shift
 
 
 def _pair_method(lo: Plane, hi: Plane, direction: np.ndarray) -> str:
@@ -163,7 +209,8 @@ def measure_space(segmentation: Segmentation, params: MeasureParams | None = Non
         pair = _outermost_pair(family, params)
         if pair is not None:
             run = max(w.size_m[0] for w in family.walls)
-            spans.append((plane_distance(*pair), _pair_method(*pair, family.direction), run))
+            lo, hi, distance = pair
+            spans.append((distance, _pair_method(lo, hi, family.direction), run))
     if len(spans) == 2:
         spans.sort(key=lambda s: -s[0])
         found.append(Measurement("length", spans[0][0], spans[0][1]))

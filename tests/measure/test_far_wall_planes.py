@@ -1,0 +1,62 @@
+"""A wall seen only from far, split into parallel planes by its range noise, is measured as one."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from roverscan.measure.dimensions import measure_space
+from roverscan.segment.planes import Plane, PlaneKind, Segmentation
+
+
+def wall(x: float | None, y: float | None, inliers: int, rms: float, along: float = 6.0) -> Plane:
+    """A plumb wall plane x = const (normal along x) or y = const, centred on the room's middle."""
+    if x is not None:
+        normal, centroid, axes = np.array([1.0, 0.0, 0.0]), np.array([x, 2.0, 1.5]), np.eye(3)[[1, 2]]
+        offset = x
+    else:
+        assert y is not None
+        normal, centroid, axes = np.array([0.0, 1.0, 0.0]), np.array([4.0, y, 1.5]), np.eye(3)[[0, 2]]
+        offset = y
+    half = 0.5 * along
+    return Plane(
+        normal,
+        offset,
+        PlaneKind.WALL,
+        np.arange(inliers),
+        centroid,
+        axes,
+        np.array([-half, half, -1.5, 1.5]),
+        rms,
+    )
+
+
+def test_the_far_wall_split_in_two_parallel_planes_is_placed_at_their_weighted_mean() -> None:
+    # Walls seen from 1.5–2 m (σ 1.5–2 cm): a bounding wall may be up to 2 × 1.5 cm + 5 mm rough.
+    near_a, near_b = wall(0.0, None, 20_000, 0.015, 4.0), wall(None, 0.0, 20_000, 0.015, 8.0)
+    opposite = wall(None, 4.0, 20_000, 0.015, 8.0)
+    # The far end wall is truly at x = 8.0: its noise left one plane 4 cm in front of it with 3000
+    # points and a ghost 8 cm behind it with 1500 (3000 · −0.04 + 1500 · 0.08 = 0).
+    far_front, far_ghost = wall(7.96, None, 3000, 0.03, 4.0), wall(8.08, None, 1500, 0.03, 4.0)
+    planes = [near_a, near_b, opposite, far_front, far_ghost]
+    segmentation = Segmentation(planes, np.zeros(0, dtype=np.int64))
+    dims = measure_space(segmentation)
+    length = dims.value("length")
+    assert length is not None and abs(length - 8.0) < 1e-6
+    assert dims.value("width") == 4.0
+    # Without the ghost, the front plane alone is the end wall.
+    dims = measure_space(Segmentation([near_a, near_b, opposite, far_front], np.zeros(0, dtype=np.int64)))
+    assert abs((dims.value("length") or 0.0) - 7.96) < 1e-6
+
+
+def test_a_separate_wall_further_in_is_not_merged_with_the_outermost() -> None:
+    # A pillar face 0.4 m in front of the end wall, and a partition 3 m in, stay separate.
+    planes = [
+        wall(0.0, None, 20_000, 0.001, 4.0),
+        wall(None, 0.0, 20_000, 0.001, 8.0),
+        wall(None, 4.0, 20_000, 0.001, 8.0),
+        wall(8.0, None, 3000, 0.002, 4.0),
+        wall(7.6, None, 9000, 0.002, 4.0),
+        wall(5.0, None, 9000, 0.002, 4.0),
+    ]
+    dims = measure_space(Segmentation(planes, np.zeros(0, dtype=np.int64)))
+    assert abs((dims.value("length") or 0.0) - 8.0) < 1e-6
