@@ -60,3 +60,21 @@ def test_a_separate_wall_further_in_is_not_merged_with_the_outermost() -> None:
     ]
     dims = measure_space(Segmentation(planes, np.zeros(0, dtype=np.int64)))
     assert abs((dims.value("length") or 0.0) - 8.0) < 1e-6
+
+
+def test_walls_the_rover_drove_beyond_do_not_give_the_length() -> None:
+    # Two cross walls 4 m apart seen as planes, but the rover drove from x = -3 to x = 12: the
+    # building's end walls were never planes, so the length is missing, the width is measured.
+    planes = [
+        wall(None, 0.0, 20_000, 0.001, 16.0),
+        wall(None, 4.0, 20_000, 0.001, 16.0),
+        wall(2.0, None, 5000, 0.001, 4.0),
+        wall(6.0, None, 5000, 0.001, 4.0),
+    ]
+    path = np.column_stack([np.linspace(-3.0, 12.0, 50), np.full(50, 2.0)])
+    dims = measure_space(Segmentation(planes, np.zeros(0, dtype=np.int64)), path_xy=path)
+    assert dims.value("width") == 4.0
+    assert dims.value("length") is None and "beyond the outermost wall planes" in dims.missing["length"]
+    inside = np.column_stack([np.linspace(2.5, 5.5, 50), np.full(50, 2.0)])
+    dims = measure_space(Segmentation(planes, np.zeros(0, dtype=np.int64)), path_xy=inside)
+    assert dims.value("width") == 4.0 and dims.value("length") == 4.0

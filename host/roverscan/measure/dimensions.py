@@ -59,6 +59,7 @@ class MeasureParams:
     # Parallel planes this close behind/in front of the outermost wall, overlapping it, are the
     # same surface split by range noise (a wall seen from 10 m: σ 10 cm against an 8 cm band).
     same_surface_m: float = 0.2
+    path_margin_m: float = 0.1  # the rover's path may reach this far beyond the bounding walls
     # A bounding wall is no rougher than this many times the best-supported wall, plus an allowance:
     # a "plane" gathered from perpendicular faces (a window's sill and reveals) is as thick as
     # its band, a wall is as thick as the range noise.
@@ -179,8 +180,15 @@ def _pair_method(lo: Plane, hi: Plane, direction: np.ndarray) -> str:
     )
 
 
-def measure_space(segmentation: Segmentation, params: MeasureParams | None = None) -> Measurements:
-    """Length, width and height of the segmented space; ``missing`` says why any is absent."""
+def measure_space(
+    segmentation: Segmentation, params: MeasureParams | None = None, path_xy: np.ndarray | None = None
+) -> Measurements:
+    """Length, width and height of the segmented space; ``missing`` says why any is absent.
+
+    With the rover's path (``path_xy`` (N, 2), map frame), a pair of outermost walls that the path
+    runs beyond does not bound the survey (its end walls were seen by the horizontal lidar alone,
+    one row of points, never a plane) and is not reported as the space's extent.
+    """
     params = params or MeasureParams()
     found: list[Measurement] = []
     missing: dict[str, str] = {}
@@ -205,12 +213,25 @@ def measure_space(segmentation: Segmentation, params: MeasureParams | None = Non
         return Measurements(found, missing)
 
     spans: list[tuple[float, str, float]] = []  # (distance, method, how far the family's walls run)
+    unbounded: list[str] = []
     for family in wall_families(walls, params):
         pair = _outermost_pair(family, params)
-        if pair is not None:
-            run = max(w.size_m[0] for w in family.walls)
-            lo, hi, distance = pair
-            spans.append((distance, _pair_method(lo, hi, family.direction), run))
+        if pair is None:
+            continue
+        lo, hi, distance = pair
+        if path_xy is not None and len(path_xy):
+            along = np.asarray(path_xy, dtype=np.float64) @ family.direction[:2]
+            ends = sorted((float(lo.centroid @ family.direction), float(hi.centroid @ family.direction)))
+            beyond = max(ends[0] - float(along.min()), float(along.max()) - ends[1])
+            if beyond > params.path_margin_m:
+                bearing = math.degrees(math.atan2(family.direction[1], family.direction[0])) % 180.0
+                unbounded.append(
+                    f"the rover's path runs {beyond:.2f} m beyond the outermost wall planes along "
+                    f"{bearing:.1f}° (end walls seen by the horizontal lidar only, not as planes)"
+                )
+                continue
+        run = max(w.size_m[0] for w in family.walls)
+        spans.append((distance, _pair_method(lo, hi, family.direction), run))
     if len(spans) == 2:
         spans.sort(key=lambda s: -s[0])
         found.append(Measurement("length", spans[0][0], spans[0][1]))
@@ -219,8 +240,10 @@ def measure_space(segmentation: Segmentation, params: MeasureParams | None = Non
         distance, method, run = spans[0]
         name, other = ("width", "length") if run > distance else ("length", "width")
         found.append(Measurement(name, distance, method))
-        missing[other] = "no pair of opposing walls with enough support in the other direction"
+        missing[other] = (
+            "; ".join(unbounded) or "no pair of opposing walls with enough support in the other direction"
+        )
     else:
-        reason = "no pair of opposing parallel walls with enough support"
+        reason = "; ".join(unbounded) or "no pair of opposing parallel walls with enough support"
         missing.update(length=reason, width=reason)
     return Measurements(found, missing)

@@ -64,7 +64,9 @@ def write_survey_products(
         segmentation = segment_planes(cloud)
         progress("segmentation", 1.0)
     with timer.run("measure"):
-        overall = measure_space(segmentation)
+        # Every placed rover's path in the survey frame: the walls that bound the survey enclose it.
+        paths = [t[:, :2] for t in survey.trajectories.values()] or [trajectory[:, :2]]
+        overall = measure_space(segmentation, path_xy=np.vstack(paths))
         is_free = grid_free_test(grid.probabilities, grid.resolution, grid.origin)
         walls = wall_segments(points, segmentation, is_free=is_free) if len(points) else []
         spaces = find_spaces(grid.probabilities, grid.resolution, grid.origin, trajectory[:, :2])
