@@ -1,8 +1,9 @@
 """Segmentation, walls, spaces, measurement and every export for a large synthetic cloud.
 
 The cloud is the synthetic 36.8 × 2.5 × 3 m room of ``roverscan.segment.synthetic`` (a window gap,
-a pillar, 1 cm noise, 1 % outliers, 23° yaw). Prints seconds per stage and the peak resident
-memory. Usage: ``.venv/bin/python bench/products_scale.py --points 5e6``.
+a pillar, 1 cm noise, 1 % outliers, 23° yaw). Prints wall seconds per stage, the total wall and
+CPU seconds (``time.process_time``, all threads) and the peak resident memory.
+Usage: ``nice .venv/bin/python bench/products_scale.py --points 5e6``.
 """
 
 from __future__ import annotations
@@ -39,6 +40,7 @@ def run(n: float) -> None:
     """One benchmark run on a cloud of ``n`` points."""
     points = box_room_cloud(36.8, 2.5, 3.0, int(n), 0.01, 0.01, yaw_deg=23.0, seed=1)
     stages: dict[str, float] = {}
+    cpu_start = time.process_time()
     t = time.perf_counter()
     seg = segment_planes(points)
     stages["segment"] = time.perf_counter() - t
@@ -74,9 +76,13 @@ def run(n: float) -> None:
             t = time.perf_counter()
             write()
             stages[name] = time.perf_counter() - t
+    cpu = time.process_time() - cpu_start
     peak_mb = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
     timing = ", ".join(f"{k} {v:.1f} s" for k, v in stages.items())
-    print(f"{int(n):,} points: {timing}; total {sum(stages.values()):.1f} s; peak RSS {peak_mb:.0f} MB")
+    print(
+        f"{int(n):,} points: {timing}; total {sum(stages.values()):.1f} s wall, {cpu:.1f} s CPU; "
+        f"peak RSS {peak_mb:.0f} MB"
+    )
     print(
         f"  length {dims.value('length')}, width {dims.value('width')}, height {dims.value('height')}; "
         f"walls {len(walls)}, openings {[(o.name, round(o.opening.width_m, 3)) for o in openings]}, "
