@@ -10,8 +10,8 @@ world after the same alignment (``wall_cloud_error``).
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-from typing import TYPE_CHECKING
+from dataclasses import dataclass, field
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
@@ -79,8 +79,12 @@ class WallCloudError:
     within_10cm_rmse_m: float
     beyond_10cm: float  # share of the points
     points: int
+    # Per band of distance from the rover's path ("0-1.5 m", …): RMSE and share of the points. The
+    # RPLidar's σ is 0.5 mm below 1.5 m and 1 % of the range beyond, so a face the rover never
+    # came near is as noisy as the range it was seen from.
+    by_path_distance: dict[str, tuple[float, float]] = field(default_factory=dict)
 
-    def summary(self) -> dict[str, float | int]:
+    def summary(self) -> dict[str, Any]:
         """Plain numbers for report.json."""
         return {
             "wall_rmse_m": round(self.rmse_m, 5),
@@ -89,7 +93,31 @@ class WallCloudError:
             "wall_within_10cm_rmse_m": round(self.within_10cm_rmse_m, 5),
             "wall_beyond_10cm_share": round(self.beyond_10cm, 5),
             "wall_points": self.points,
+            "wall_rmse_by_path_distance": {
+                band: {"rmse_m": round(rmse, 5), "share": round(share, 4)}
+                for band, (rmse, share) in self.by_path_distance.items()
+            },
         }
+
+
+# Bands of a wall point's horizontal distance from the rover's path, metres.
+PATH_DISTANCE_BANDS = ((0.0, 1.5), (1.5, 3.0), (3.0, 6.0), (6.0, float("inf")))
+
+
+def rmse_by_path_distance(
+    distance: FloatArray, points_xy: FloatArray, path_xy: FloatArray
+) -> dict[str, tuple[float, float]]:
+    """RMSE of ``distance`` and the share of the points in each band of distance from the path."""
+    from scipy.spatial import cKDTree
+
+    away, _ = cKDTree(path_xy).query(points_xy)
+    bands: dict[str, tuple[float, float]] = {}
+    for lo, hi in PATH_DISTANCE_BANDS:
+        inside = (away >= lo) & (away < hi)
+        if inside.any():
+            label = f"{lo:g}-{hi:g} m" if np.isfinite(hi) else f"{lo:g}+ m"
+            bands[label] = (float(np.sqrt(np.mean(distance[inside] ** 2))), float(np.mean(inside)))
+    return bands
 
 
 def true_vertical_edges(world: World, z_above_floor: float) -> FloatArray:
@@ -199,6 +227,7 @@ def wall_cloud_error(
         within_10cm_rmse_m=float(np.sqrt(np.mean(distance[near] ** 2))) if near.any() else float("nan"),
         beyond_10cm=float(np.mean(~near)),
         points=len(distance),
+        by_path_distance=rmse_by_path_distance(distance, wall_points[:, :2], poses[:, :2]),
     )
 
 

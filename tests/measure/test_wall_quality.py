@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import numpy as np
+import pytest
 
 from roverscan.scoring import wall_cloud_error
 from roverscan.session.records import TruePath
@@ -61,3 +62,16 @@ def test_measured_spaces_are_matched_to_true_rooms_by_where_they_lie() -> None:
     assert matches["room-2"][0] == "north-room-3"
     length, width = matches["room-2"][1]["length"], matches["room-2"][1]["width"]
     assert abs(length - 9.35) < 1e-9 and abs(width - 7.425) < 1e-9
+
+
+def test_wall_errors_are_split_by_distance_from_the_rovers_path() -> None:
+    from roverscan.scoring import rmse_by_path_distance
+
+    path = np.column_stack([np.linspace(0.0, 10.0, 101), np.zeros(101)])
+    near = np.column_stack([np.linspace(0.0, 10.0, 300), np.full(300, 1.0)])  # 1 m from the path
+    far = np.column_stack([np.linspace(0.0, 10.0, 100), np.full(100, 4.0)])  # 4 m from it
+    distance = np.concatenate([np.full(300, 0.001), np.full(100, 0.04)])
+    bands = rmse_by_path_distance(distance, np.vstack([near, far]), path)
+    assert set(bands) == {"0-1.5 m", "3-6 m"}
+    assert bands["0-1.5 m"][0] == pytest.approx(0.001) and bands["0-1.5 m"][1] == pytest.approx(0.75)
+    assert bands["3-6 m"][0] == pytest.approx(0.04) and bands["3-6 m"][1] == pytest.approx(0.25)
