@@ -147,9 +147,13 @@ class KeyframeGraph:
         since_loop = self.travelled[node] - self.travelled[self.loops[-1].query] if self.loops else np.inf
         tracking = since_loop <= c.loop_tracking_search_distance_m + c.keyframe_distance_m
         since_search = (
-            self.travelled[node] - self.travelled[self._last_search] if self._last_search >= 0 else 0
+            self.travelled[node] - self.travelled[self._last_search] if self._last_search >= 0 else np.inf
         )
         if tracking and self._last_search_accepted and since_search < c.loop_tracking_search_distance_m:
+            return False
+        # After a search found nothing, the next one only once the rover has moved on: the same
+        # candidates seen from a few decimetres further rarely match where they did not.
+        if not self._last_search_accepted and since_search < c.loop_retry_distance_m:
             return False
         window = (c.loop_tracking_window_m, c.loop_tracking_window_rad) if tracking else None
         distance = np.hypot(*(poses[: older + 1, :2] - poses[node, :2]).T)

@@ -161,6 +161,10 @@ class SlamConfig(BaseModel):
         description="While the path re-traces a place whose loop was just closed, a loop search is "
         "made only after this much travel since the last accepted one (0: at every keyframe).",
     )
+    loop_retry_distance_m: NonNegative = Field(
+        default=1.0,
+        description="After a loop search found nothing, the next one only after this much travel.",
+    )
     loop_max_turn_during_scan_rad: NonNegative = Field(
         default=0.035,
         description="Keyframes whose scan was taken while the rover turned more than this (2°) are "
@@ -181,7 +185,7 @@ class SlamConfig(BaseModel):
         default=0.26, description="Half-width of the correlative search window in heading."
     )
     map_keyframe_spacing_m: NonNegative = Field(
-        default=0.2,
+        default=0.5,
         description="A rebuilt map draws only the newest of the keyframes closer than this (and "
         "keyframe_angle_rad) to each other at the optimised poses; 0 draws every keyframe.",
     )
