@@ -67,6 +67,10 @@ UWB_SPACING_S = 1.0
 UWB_MIN_QUALITY = 0.75
 # A bin's σ never falls below this (m): timing and antenna-mount doubts do not average out.
 UWB_BIN_SIGMA_FLOOR_M = 0.02
+# Ranges within this (m) are the meeting's own; farther ones are used where the SLAM was degenerate.
+UWB_NEAR_M = 4.5
+# How many scans around a range judge whether the SLAM was degenerate there.
+UWB_DEGENERACY_SCANS = 10
 # The SLAM back end's keyframe σ (2 %/m) are sized to let loop closures absorb long drift; the
 # scan-matched trajectory itself is far tighter (ATE ~3 cm over ~35 m, about 0.1 %), and with the
 # full σ the graph bent both trajectories to absorb the meeting's few-millimetre residuals
@@ -245,7 +249,13 @@ def uwb_range_bins(a: RoverMap, b: RoverMap) -> list[tuple[float, float, float]]
     radios' exchanges with a clear first path (quality ≥ ``UWB_MIN_QUALITY``) — pooled in bins of
     ``UWB_SPACING_S``: the bin's median range at its mean stamp, σ = ``UWB_SIGMA_M``/√n (floor
     ``UWB_BIN_SIGMA_FLOOR_M``). The far ranges of the approach tie the two rovers' travel together:
-    their sum is what the merged map's length between the rovers' two ends depends on."""
+    their sum is what the merged map's length between the rovers' two ends depends on.
+
+    A bin farther than ``UWB_NEAR_M`` is kept only where both rovers' scans around it left the
+    travel to the odometry (median ``SlamResult.degeneracy`` of the ``UWB_DEGENERACY_SCANS``
+    nearest scans below ``DEGENERATE_RATIO``): there the SLAM's length is the odometry's and the
+    ranges can correct it; where the scans fixed the travel the trajectory is tighter than the
+    ranges, and pulling on it there bent it (new-building ×3, reference walls 3.0 → 4.5 cm)."""
     t0 = max(float(a.slam.stamps[0]), float(b.slam.stamps[0]))
     t1 = min(float(a.slam.stamps[-1]), float(b.slam.stamps[-1]))
     rows = [
@@ -261,9 +271,23 @@ def uwb_range_bins(a: RoverMap, b: RoverMap) -> list[tuple[float, float, float]]
     cuts = np.flatnonzero(np.diff(bins)) + 1
     out: list[tuple[float, float, float]] = []
     for part in np.split(values, cuts):
+        stamp, range_m = float(part[:, 0].mean()), float(np.median(part[:, 1]))
+        if range_m > UWB_NEAR_M and not (_degenerate_at(a, stamp) and _degenerate_at(b, stamp)):
+            continue
         sigma = max(UWB_SIGMA_M / math.sqrt(len(part)), UWB_BIN_SIGMA_FLOOR_M)
-        out.append((float(part[:, 0].mean()), float(np.median(part[:, 1])), sigma))
+        out.append((stamp, range_m, sigma))
     return out
+
+
+def _degenerate_at(rover: RoverMap, stamp: float) -> bool:
+    """Whether the rover's scans around ``stamp`` left a direction unconstrained (the median
+    degeneracy of the ``UWB_DEGENERACY_SCANS`` scans nearest to it below ``DEGENERATE_RATIO``)."""
+    degeneracy = rover.slam.degeneracy
+    if len(degeneracy) == 0:
+        return False
+    k = int(np.searchsorted(rover.slam.stamps, stamp))
+    half = UWB_DEGENERACY_SCANS // 2
+    return bool(np.median(degeneracy[max(k - half, 0) : k + half]) < DEGENERATE_RATIO)
 
 
 def optimise_team(
@@ -451,9 +475,9 @@ def _grid_match_edges(
     poses: FloatArray,
 ) -> int:
     """Match every ``SCAN_MATCH_STRIDE``-th keyframe of B against A's occupancy grid (its occupied
-    cells, in A's map frame) within a tight window; each verified match becomes a robust edge from
-    A's keyframe node nearest to B there (A's map is where A's trajectory put it, so where the graph
-    bends A's trajectory the match follows). Returns how many were added."""
+    cells, in A's map frame = A's first node) within a tight window; each verified match becomes a
+    robust edge from A's first node (tried: from A's keyframe nearest to B, which let B's matches
+    bend A — new-building ×3 reference walls 3.0 → 4.5 cm). Returns how many were added."""
     grid = a_map.slam.grid
     rows, cols = np.nonzero(grid.probabilities > 0.65)
     if len(rows) < 50:
@@ -468,21 +492,17 @@ def _grid_match_edges(
     )
     submap = Submap(cells, settings)
     frame = np.asarray(a_placement, dtype=np.float64)  # A's map frame in the survey frame
-    a_poses = poses[a.keyframe_nodes]
+    first = int(a.nodes[0])  # the edge is written from A's first node, wherever it sits
     added = 0
     for k in range(0, len(b.keyframes), SCAN_MATCH_STRIDE):
-        b_pose = poses[b.keyframe_nodes[k]]
-        guess = relative(frame, b_pose)
+        guess = relative(frame, poses[b.keyframe_nodes[k]])
         if len(b.keyframes[k].points) < 20:
             continue
         match = match_loop(submap, b.keyframes[k].points, guess)
         if match is None:
             continue
-        nearest = int(a.keyframe_nodes[np.argmin(np.hypot(*(a_poses[:, :2] - b_pose[:2]).T))])
-        # The residual of an edge is written in the measured pose's frame (posegraph module), so
-        # the match's information holds whichever of A's nodes the edge starts from.
-        z = compose(relative(poses[nearest], frame), match.z)
-        graph.add_edge(nearest, int(b.keyframe_nodes[k]), z, well_constrained(match.information), robust=True)
+        z = compose(relative(poses[first], frame), match.z)
+        graph.add_edge(first, int(b.keyframe_nodes[k]), z, well_constrained(match.information), robust=True)
         added += 1
     return added
 
