@@ -9,6 +9,9 @@ report.json: at the meeting, against the trajectories aligned to the truth, and 
 own SLAM drift taken out). The wall RMSE takes each placed rover's cloud into the world through the
 reference rover's trajectory alignment and measures every point between 0.3 m and 2.5 m height
 that lies within 15 cm of a true wall face (pillars, other rovers and furniture are left out).
+In a corridor it also prints the merged length between the end walls (each end seen by its own
+rover). Merging's cost is CPU time (``time.process_time``) against that of the per-rover mapping
+(SLAM and clouds) of the same run.
 """
 
 from __future__ import annotations
@@ -65,6 +68,29 @@ def wall_rmse(
     return out
 
 
+def end_wall_length_error(world: World, maps: list[RoverMap], survey, truth) -> float:
+    """Error (m) of the corridor's length between its end walls (x = 0 and x = the length) as the
+    merged map has it: the median x of the wall points within 15 cm of each end face (0.3–2.5 m
+    high, away from the side walls), the west end from the reference rover, the east end from the
+    rover that surveyed it (the last one)."""
+    length = max(d.value_m for d in world.dimensions if d.name == "length")
+    joint = survey.merge.joint if survey.merge is not None else None
+    reference = maps[0]
+    world_pose = world_from_map(reference.slam, truth.paths[reference.rover_id])
+
+    def end_x(m: RoverMap, face_x: float) -> float:
+        rebuilt = joint.rebuilt_clouds.get(m.rover_id) if joint is not None else None
+        pose = world_pose if rebuilt is not None else compose(world_pose, survey.placements[m.rover_id])
+        pts = rebuilt.points if rebuilt is not None else m.cloud.points
+        pts = pts[(pts[:, 2] > 0.3) & (pts[:, 2] < 2.5)]
+        c, s = math.cos(pose[2]), math.sin(pose[2])
+        xy = pts[:, :2] @ np.array([[c, s], [-s, c]]) + pose[:2]
+        near = (np.abs(xy[:, 0] - face_x) < 0.15) & (xy[:, 1] > 0.3) & (xy[:, 1] < 2.2)
+        return float(np.median(xy[near, 0])) - face_x if near.any() else math.nan
+
+    return end_x(maps[-1], length) - end_x(maps[0], 0.0)
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--worlds", nargs="+", default=["corridor", "academic-block", "new-building"])
@@ -83,10 +109,12 @@ def main() -> None:
             reader = SessionReader(session)
             truth = reader.ground_truth()
             timer = StageTimer()
+            mapping_c0 = time.process_time()
             maps = [
                 map_rover(r, reader.rover_config(r), reader.streams(r), timer, 0.02, silent)
                 for r in reader.rover_ids
             ]
+            mapping_cpu_s = time.process_time() - mapping_c0
             t0, c0 = time.perf_counter(), time.process_time()
             survey = combine_rovers(maps)
             merge_s, merge_cpu_s = time.perf_counter() - t0, time.process_time() - c0
@@ -108,6 +136,9 @@ def main() -> None:
                 f"; sigma {p['sigma']['x_m'] * 100:.1f}/{p['sigma']['y_m'] * 100:.1f} cm "
                 f"{p['sigma']['yaw_deg']:.2f} deg; ICP {icp_use}"
             )
+        if "corridor" in name:
+            length_error = end_wall_length_error(world, maps, survey, truth)
+            print(f"  merged length between the end walls: {100 * length_error:+.1f} cm")
         if section["unplaced"]:
             print(f"  unplaced: {section['unplaced']}")
         rigid = wall_rmse(world, maps, survey.placements, truth)
@@ -118,8 +149,9 @@ def main() -> None:
             print("  wall RMSE, joint graph: " + ", ".join(f"{r} {v * 100:.2f} cm" for r, v in rmse.items()))
             print(f"  joint graph: {joint.report_section()}")
         print(
-            f"  merge {merge_s:.2f} s wall, {merge_cpu_s:.2f} s CPU, vs SLAM + clouds {mapping_s:.2f} s "
-            f"({100 * merge_s / mapping_s:.0f} % of the per-rover mapping)"
+            f"  merge {merge_s:.2f} s wall, {merge_cpu_s:.2f} s CPU, vs SLAM + clouds "
+            f"{mapping_s:.2f} s wall, "
+            f"{mapping_cpu_s:.2f} s CPU ({100 * merge_cpu_s / mapping_cpu_s:.0f} % of the mapping's CPU)"
         )
 
 

@@ -33,8 +33,8 @@ class IcpResult:
     inlier_rmse_m: float
     points_a: int
     points_b: int
-    # False when the start already showed that the fit cannot reach ``min_fitness`` (``fitness`` is
-    # then that bound: the share of B's points with a partner within the last distance + the reach).
+    # False when a stage paired fewer than the fitness check needs (``fitness`` is then that share,
+    # at that stage's correspondence distance) and the tighter stages were not run.
     ran: bool = True
 
 
@@ -94,16 +94,16 @@ def refine_transform_icp(
     centre: FloatArray | None = None,
     radius_m: float = math.inf,
     min_fitness: float = 0.0,
-    reach_m: float = 0.0,
 ) -> IcpResult:
     """Point-to-plane ICP of ``cloud_b`` (in B's map) onto ``cloud_a`` (in A's map) from ``start``,
     the pose of B's map in A's; returns the refined pose (module docstring). With ``centre`` (x, y
     in A's map), only the points within ``radius_m`` of it take part: the region around the
     meeting, where the transform is judged and where the two rovers' own drift is smallest.
 
-    A fit that moves B by at most ``reach_m`` ends with no more of B's points within the last
-    correspondence distance than lie within that distance + ``reach_m`` at the start; when that
-    share is below ``min_fitness`` the fit is not run (``IcpResult.ran`` False)."""
+    The fit is not run (``IcpResult.ran`` False, ``fitness`` the share found) when at the start
+    fewer than ``min_fitness`` of B's points have a partner within the first stage's distance, and
+    a tighter stage is not run when the stage before it ended with fewer than that paired: a
+    tighter distance pairs fewer, and the result is refused below ``min_fitness`` anyway."""
     import open3d as o3d
 
     reg = o3d.pipelines.registration
@@ -130,9 +130,9 @@ def refine_transform_icp(
     source = o3d.geometry.PointCloud(o3d.utility.Vector3dVector(b_pts))
     pose = np.asarray(start, dtype=float).copy()
     if min_fitness > 0.0:
-        reach = reg.evaluate_registration(source, target, ICP_SCHEDULE[-1][0] + reach_m, planar_matrix(pose))
-        if reach.fitness < min_fitness:
-            return IcpResult(pose, float(reach.fitness), math.inf, len(a_pts), len(b_pts), ran=False)
+        paired = reg.evaluate_registration(source, target, ICP_SCHEDULE[0][0], planar_matrix(pose))
+        if paired.fitness < min_fitness:
+            return IcpResult(pose, float(paired.fitness), math.inf, len(a_pts), len(b_pts), ran=False)
     target.estimate_normals(o3d.geometry.KDTreeSearchParamHybrid(radius=3.0 * voxel_m, max_nn=20))
     result = None
     for distance, iterations in ICP_SCHEDULE:
@@ -145,6 +145,8 @@ def refine_transform_icp(
             reg.ICPConvergenceCriteria(max_iteration=iterations),
         )
         pose = planar_pose(np.asarray(result.transformation))
+        if result.fitness < min_fitness:
+            return IcpResult(pose, float(result.fitness), math.inf, len(a_pts), len(b_pts), ran=False)
     assert result is not None
     final = reg.evaluate_registration(source, target, ICP_SCHEDULE[-1][0], planar_matrix(pose))
     return IcpResult(pose, float(final.fitness), float(final.inlier_rmse), len(a_pts), len(b_pts))

@@ -22,12 +22,13 @@ from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
+from numpy.typing import NDArray
 
 from roverscan.errors import RoverscanError
 from roverscan.slam.se2 import compose, inverse
 from roverscan.team.camera_tag import CameraTagDetector
 from roverscan.team.graph import MapRelation, TeamPlacement, place_rovers
-from roverscan.team.icp import ICP_SCHEDULE, IcpResult, refine_transform_icp
+from roverscan.team.icp import IcpResult, refine_transform_icp
 from roverscan.team.joint_graph import JointGraph, merged_grid, optimise_team
 from roverscan.team.observations import FloatArray, PeerSighting
 from roverscan.team.relative_pose import MeetingObservations, RelativePose, estimate_relative_pose
@@ -214,24 +215,14 @@ def meet_pair(
     else:
         notes.append(f"{a.rover_id}'s lidar never sighted {b.rover_id}: no seed estimate")
     centre = a.slam.pose_at(np.array([stamp]))[0]
-    # The check below refuses a fit that moves B more than ICP_MAX_MAHALANOBIS σ at the meeting, and
-    # the fit's first stage pairs points no further apart than its correspondence distance.
-    sigma_m = math.sqrt(float(np.linalg.eigvalsh(estimate.covariance[:2, :2])[-1]))
-    reach = min(ICP_MAX_MAHALANOBIS * sigma_m, ICP_SCHEDULE[0][0])
     icp = refine_transform_icp(
-        a.cloud,
-        b.cloud,
-        estimate.pose,
-        centre=centre,
-        radius_m=ICP_RADIUS_M,
-        min_fitness=ICP_MIN_FITNESS,
-        reach_m=reach,
+        a.cloud, b.cloud, estimate.pose, centre=centre, radius_m=ICP_RADIUS_M, min_fitness=ICP_MIN_FITNESS
     )
     accepted = False
     if not icp.ran:
         notes.append(
-            f"ICP not run: within {reach + ICP_SCHEDULE[-1][0]:.2f} m of the meeting estimate only "
-            f"{icp.fitness:.2f} of the overlapping points have a partner (at least {ICP_MIN_FITNESS} needed)"
+            f"ICP stopped: only {icp.fitness:.2f} of the overlapping points found a partner "
+            f"(at least {ICP_MIN_FITNESS} needed)"
         )
     elif icp.fitness < ICP_MIN_FITNESS:
         notes.append(f"ICP not used: the clouds overlap too little (fitness {icp.fitness:.2f})")
@@ -375,22 +366,41 @@ def rebuilt_cloud(rover: RoverMap, joint: JointGraph, placement: FloatArray) -> 
     rover where it was. Building the cloud again from every sample with the corrected poses
     (eq. 2–4) gave the same wall RMSE within 0.2 cm in every built-in world (docs/team.md) and
     cost most of the merge (new-building: 4.6 of 6.0 s CPU)."""
-    from scipy.spatial import cKDTree
-
     from roverscan.cloud.build import Cloud
 
-    placed_cloud = transform_cloud(rover.cloud, placement)
-    if joint.largest_correction_m(rover.rover_id) < REBUILD_CORRECTION_M or len(placed_cloud.points) == 0:
-        return placed_cloud
+    cloud = rover.cloud
+    if joint.largest_correction_m(rover.rover_id) < REBUILD_CORRECTION_M or len(cloud.points) == 0:
+        return transform_cloud(cloud, placement)
     placed = compose(placement, rover.slam.poses)
-    correction = compose(joint.pose_at(rover.rover_id)(rover.slam.stamps), inverse(placed))
-    _, nearest = cKDTree(placed[:, :2]).query(placed_cloud.points[:, :2])
-    points = placed_cloud.points.copy()
-    points[:, :2] = transform_points_each(correction[nearest], placed_cloud.points[:, :2])
-    source = rover.cloud
-    cloud = Cloud(points, source.source, source.sample_counts, source.voxel_m, source.raw_samples)
-    joint.rebuilt_clouds[rover.rover_id] = cloud
-    return cloud
+    # Per scan pose: its map frame's pose in the survey frame after the graph (correction ⊕ placement).
+    corrected = joint.pose_at(rover.rover_id)(rover.slam.stamps)
+    moved_frame = compose(compose(corrected, inverse(placed)), placement)
+    nearest = _nearest_pose(rover.slam.poses[:, :2], cloud.points[:, :2])
+    points = cloud.points.copy()
+    points[:, :2] = transform_points_each(moved_frame[nearest], cloud.points[:, :2])
+    moved = Cloud(points, cloud.source, cloud.sample_counts, cloud.voxel_m, cloud.raw_samples)
+    joint.rebuilt_clouds[rover.rover_id] = moved
+    return moved
+
+
+# Cloud points are looked up by cells of this size (m): the nearest scan pose of the cell's centre.
+NEAREST_POSE_CELL_M = 0.05
+
+
+def _nearest_pose(positions: FloatArray, points: FloatArray) -> NDArray[np.intp]:
+    """Index of the nearest of ``positions`` (M, 2) to each of ``points`` (N, 2), looked up once per
+    ``NEAREST_POSE_CELL_M`` cell (the points of a voxelised cloud share far fewer cells than points)."""
+    from scipy.spatial import cKDTree
+
+    cells = np.floor(points / NEAREST_POSE_CELL_M).astype(np.int64)
+    cells -= cells.min(axis=0)
+    keys = cells[:, 0] * (int(cells[:, 1].max()) + 1) + cells[:, 1]
+    unique, inverse_index = np.unique(keys, return_inverse=True)
+    width = int(cells[:, 1].max()) + 1
+    origin = np.floor(points.min(axis=0) / NEAREST_POSE_CELL_M) * NEAREST_POSE_CELL_M
+    centres = origin + (np.column_stack([unique // width, unique % width]) + 0.5) * NEAREST_POSE_CELL_M
+    _, nearest = cKDTree(positions).query(centres)
+    return np.asarray(nearest, dtype=np.intp)[inverse_index]
 
 
 def transform_points_each(poses: FloatArray, points: FloatArray) -> FloatArray:
