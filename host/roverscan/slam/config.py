@@ -46,12 +46,20 @@ class SlamConfig(BaseModel):
         default=12.0, description="Returns farther than this (or than the scan's range_max) are ignored."
     )
     deskew: bool = Field(default=True, description="Move every sample to the scan's stamp using the motion.")
-    deskew_source: Literal["odometry", "slam_velocity"] = Field(
-        default="slam_velocity",
-        description="Motion used to de-skew: the odometry interpolated at each sample's time, or the "
-        "constant velocity of the last two SLAM poses (always used when there is no odometry). The "
-        "default is the SLAM velocity: with 40-count encoders the odometry heading over one "
-        "revolution is quantised by ~1.25°, as large as the motion itself (docs/slam.md).",
+    deskew_source: Literal["odometry", "slam_velocity", "odometry_when_turning"] = Field(
+        default="odometry_when_turning",
+        description="Motion used to de-skew: the odometry interpolated at each sample's time, the "
+        "constant velocity of the last two SLAM poses (always used when there is no odometry), or "
+        "the odometry only while it turns faster than deskew_turn_rate_rad_s and the SLAM velocity "
+        "otherwise. With 40-count encoders the odometry heading over one revolution is quantised by "
+        "~1.25°, as large as a slow motion itself; in a fast turn in place the SLAM velocity lags "
+        "the start of the turn by a scan, while the quantisation is small beside the ~11° turned "
+        "per revolution (docs/slam.md).",
+    )
+    deskew_turn_rate_rad_s: Positive = Field(
+        default=0.35,
+        description="Turn rate of the odometry over a revolution (20°/s) above which "
+        "odometry_when_turning de-skews with the odometry.",
     )
 
     # --- Gauss-Newton scan matching (Kohlbrecher et al. 2011, eq. 4–11) ---
@@ -80,6 +88,55 @@ class SlamConfig(BaseModel):
     )
     max_step_rad: Positive = Field(
         default=0.3, description="Largest rotation one Gauss-Newton step may take."
+    )
+
+    # --- the point-to-line refinement after the grid match (matcher.refine_point_to_line) ---
+    point_refinement: bool = Field(
+        default=True,
+        description="Refine every grid-matched pose by point-to-line ICP against the returns of the "
+        "last keyframes (the grid aims at cell centres, the returns lie on the surfaces).",
+    )
+    refinement_max_scanner_range_m: Positive = Field(
+        default=15.0,
+        description="The refinement runs only for scanners whose range_max is at most this (the "
+        "rover's RPLidar: sub-millimetre noise near, so the grid's cell-centre bias dominates). "
+        "Long-range SICK-class scanners (1 cm noise at every range) are matched on the grid alone: "
+        "on Freiburg 079 the refinement made the consecutive error 0.0135 → 0.0159 m.",
+    )
+    refinement_keyframes: Annotated[int, Field(ge=1)] = Field(
+        default=10, description="Keyframes whose returns the refinement matches against."
+    )
+    refinement_keyframe_distance_m: Positive = Field(
+        default=0.25, description="A refinement keyframe after the pose moved this far …"
+    )
+    refinement_keyframe_angle_rad: Positive = Field(default=0.15, description="… or turned this much.")
+    refinement_sigma_m: Positive = Field(
+        default=0.01,
+        description="σ of one return's distance to its keyframe surface (with the Cauchy weights at "
+        "c = 2σ it sets which pairs count as right).",
+    )
+    refinement_degenerate_ratio: Positive = Field(
+        default=0.01,
+        description="The refinement steps only along directions whose information is at least this "
+        "share of the largest; along the others the grid-matched pose (with its odometry prior) is kept.",
+    )
+    refinement_max_range_m: Positive = Field(
+        default=6.0,
+        description="Only returns this near take part in the refinement (a far return's noise, 1 % "
+        "of range on the RPLidar, makes its surface normal unreliable).",
+    )
+    refinement_max_distance_m: Positive = Field(
+        default=0.1, description="Returns farther than this from every keyframe return are not paired."
+    )
+    refinement_max_correction_m: Positive = Field(
+        default=0.05,
+        description="A refinement that moves the grid-matched pose farther than this (a cell) …",
+    )
+    refinement_max_correction_rad: Positive = Field(
+        default=0.02, description="… or turns it more than this is refused (wrong pairs)."
+    )
+    refinement_iterations: Annotated[int, Field(ge=1, le=20)] = Field(
+        default=2, description="Gauss-Newton iterations of the refinement (pairs found once)."
     )
 
     # --- the wheel odometry prior: σ of an odometry increment ---
@@ -111,7 +168,11 @@ class SlamConfig(BaseModel):
         "surfaces facing the travel (nothing fixes the position along it).",
     )
     scale_calibration_prior_m: Positive = Field(
-        default=2.0, description="Weight of the prior scale 1, in metres of calibrated travel."
+        default=0.1,
+        description="Weight of the prior scale 1, in metres of calibrated travel: enough to keep the "
+        "first centimetres from setting a wild scale, little beside the few metres an end wall "
+        "calibrates (2 m pulled a 3.4 m calibration 37 % of the way back to 1; featureless corridor "
+        "front-end ATE 13.4/20.8/26.5 → 4.9/13.7/6.2 cm, seeds 1–3).",
     )
     odometry_sigma_translation_min_m: Positive = Field(
         default=0.005, description="Floor of the translation σ of any increment."

@@ -196,12 +196,207 @@ def _update_cells(
                 probability[row0 + i, col0 + j] = 1.0 / (1.0 + math.exp(-value))
 
 
+def _nearest_in_cells(
+    points: FloatArray,
+    x: float,
+    y: float,
+    yaw: float,
+    map_points: FloatArray,
+    cell_first: NDArray[np.int64],
+    cell_order: NDArray[np.int64],
+    origin_x: float,
+    origin_y: float,
+    cell_size: float,
+    columns: int,
+    rows: int,
+    max_distance: float,
+    nearest: NDArray[np.int64],
+) -> None:
+    """For every scan point moved by the pose (eq. 5), the index of the nearest map point within
+    ``max_distance`` into ``nearest`` (−1 if none). The map points are bucketed in square cells of
+    side ``cell_size`` ≥ ``max_distance`` (``cell_order`` sorted by cell, ``cell_first[k]`` where
+    cell k's run starts, ``cell_first[-1]`` the end), so only the 3×3 cells around a point are
+    searched."""
+    c = math.cos(yaw)
+    s = math.sin(yaw)
+    limit = max_distance * max_distance
+    for i in range(points.shape[0]):
+        wx = x + c * points[i, 0] - s * points[i, 1]
+        wy = y + s * points[i, 0] + c * points[i, 1]
+        col = math.floor((wx - origin_x) / cell_size)
+        row = math.floor((wy - origin_y) / cell_size)
+        best = -1
+        best_d2 = limit
+        for r in range(row - 1, row + 2):
+            if r < 0 or r >= rows:
+                continue
+            for q in range(col - 1, col + 2):
+                if q < 0 or q >= columns:
+                    continue
+                cell = r * columns + q
+                for k in range(cell_first[cell], cell_first[cell + 1]):
+                    j = cell_order[k]
+                    dx = map_points[j, 0] - wx
+                    dy = map_points[j, 1] - wy
+                    d2 = dx * dx + dy * dy
+                    if d2 < best_d2:
+                        best_d2 = d2
+                        best = j
+        nearest[i] = best
+
+
+def _point_to_line_normal_equations(
+    scan: FloatArray,
+    target: FloatArray,
+    normal: FloatArray,
+    weights: FloatArray,
+    x: float,
+    y: float,
+    yaw: float,
+    inverse_variance: float,
+    cauchy_c2: float,
+    hessian: FloatArray,
+    rhs: FloatArray,
+) -> None:
+    """H = Σ w JᵀJ and b = −Σ w J r of the point-to-line residuals r = n·(S_i(ξ) − q) (eq. 5, and
+    eq. 11 with the line normal n in place of ∇M), w = weight / σ² · Cauchy(r)."""
+    c = math.cos(yaw)
+    s = math.sin(yaw)
+    for a in range(3):
+        rhs[a] = 0.0
+        for b in range(3):
+            hessian[a, b] = 0.0
+    for i in range(scan.shape[0]):
+        sx = scan[i, 0]
+        sy = scan[i, 1]
+        nx = normal[i, 0]
+        ny = normal[i, 1]
+        residual = nx * (x + c * sx - s * sy - target[i, 0]) + ny * (y + s * sx + c * sy - target[i, 1])
+        j2 = nx * (-s * sx - c * sy) + ny * (c * sx - s * sy)
+        w = weights[i] * inverse_variance / (1.0 + residual * residual / cauchy_c2)
+        hessian[0, 0] += w * nx * nx
+        hessian[0, 1] += w * nx * ny
+        hessian[0, 2] += w * nx * j2
+        hessian[1, 1] += w * ny * ny
+        hessian[1, 2] += w * ny * j2
+        hessian[2, 2] += w * j2 * j2
+        rhs[0] -= w * nx * residual
+        rhs[1] -= w * ny * residual
+        rhs[2] -= w * j2 * residual
+    hessian[1, 0] = hessian[0, 1]
+    hessian[2, 0] = hessian[0, 2]
+    hessian[2, 1] = hessian[1, 2]
+
+
+def _refine_point_to_line(
+    points: FloatArray,
+    weights: FloatArray,
+    pose: FloatArray,
+    map_points: FloatArray,
+    map_normals: FloatArray,
+    cell_first: NDArray[np.int64],
+    cell_order: NDArray[np.int64],
+    origin_x: float,
+    origin_y: float,
+    cell_size: float,
+    columns: int,
+    rows: int,
+    inverse_variance: float,
+    cauchy_c2: float,
+    iterations: int,
+    degenerate_ratio: float,
+    min_pairs: int,
+) -> int:
+    """matcher.refine_point_to_line in one compiled call: pair every point with its nearest map
+    point (``_nearest_in_cells``), then Gauss-Newton on the point-to-line residuals with the step
+    only along the eigenvectors of H whose eigenvalue is at least ``degenerate_ratio`` of the
+    largest; ``pose`` updated in place. Returns the number of pairs (no step below ``min_pairs``)."""
+    count = points.shape[0]
+    nearest = np.empty(count, dtype=np.int64)
+    _nearest_in_cells(
+        points,
+        pose[0],
+        pose[1],
+        pose[2],
+        map_points,
+        cell_first,
+        cell_order,
+        origin_x,
+        origin_y,
+        cell_size,
+        columns,
+        rows,
+        cell_size,
+        nearest,
+    )
+    pairs = 0
+    for i in range(count):
+        if nearest[i] >= 0:
+            pairs += 1
+    if pairs < min_pairs:
+        return pairs
+    scan = np.empty((pairs, 2))
+    target = np.empty((pairs, 2))
+    normal = np.empty((pairs, 2))
+    paired_weights = np.empty(pairs)
+    k = 0
+    for i in range(count):
+        j = nearest[i]
+        if j >= 0:
+            scan[k, 0] = points[i, 0]
+            scan[k, 1] = points[i, 1]
+            target[k, 0] = map_points[j, 0]
+            target[k, 1] = map_points[j, 1]
+            normal[k, 0] = map_normals[j, 0]
+            normal[k, 1] = map_normals[j, 1]
+            paired_weights[k] = weights[i]
+            k += 1
+    hessian = np.zeros((3, 3))
+    rhs = np.zeros(3)
+    for _ in range(iterations):
+        _point_to_line_normal_equations(
+            scan,
+            target,
+            normal,
+            paired_weights,
+            pose[0],
+            pose[1],
+            pose[2],
+            inverse_variance,
+            cauchy_c2,
+            hessian,
+            rhs,
+        )
+        eigenvalues, eigenvectors = np.linalg.eigh(hessian)
+        largest = eigenvalues[2]
+        if largest <= 0.0:
+            break
+        step = np.zeros(3)
+        for e in range(3):
+            if eigenvalues[e] >= degenerate_ratio * largest:
+                projection = (
+                    eigenvectors[0, e] * rhs[0] + eigenvectors[1, e] * rhs[1] + eigenvectors[2, e] * rhs[2]
+                ) / eigenvalues[e]
+                for a in range(3):
+                    step[a] += projection * eigenvectors[a, e]
+        pose[0] += step[0]
+        pose[1] += step[1]
+        pose[2] = _wrap(pose[2] + step[2])
+    return pairs
+
+
 if AVAILABLE:
     # Compiled in dependency order: the level loop calls the compiled Hessian and wrap.
     _hessian = njit(cache=True, nogil=True)(_hessian)
     _wrap = njit(cache=True, nogil=True)(_wrap)
     _gauss_newton_level = njit(cache=True, nogil=True)(_gauss_newton_level)
     _update_cells = njit(cache=True, nogil=True)(_update_cells)
+    _nearest_in_cells = njit(cache=True, nogil=True)(_nearest_in_cells)
+    _point_to_line_normal_equations = njit(cache=True, nogil=True)(_point_to_line_normal_equations)
+    _refine_point_to_line = njit(cache=True, nogil=True)(_refine_point_to_line)
 hessian_kernel = _hessian
 update_cells = _update_cells
 gauss_newton_level = _gauss_newton_level
+nearest_in_cells = _nearest_in_cells
+point_to_line_normal_equations = _point_to_line_normal_equations
+refine_point_to_line = _refine_point_to_line

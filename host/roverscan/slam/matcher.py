@@ -24,10 +24,11 @@ from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import NDArray
+from scipy.spatial import cKDTree
 
 from roverscan.slam import kernels
 from roverscan.slam.grid import LogOddsGrid
-from roverscan.slam.se2 import wrap_angle
+from roverscan.slam.se2 import transform_points, wrap_angle
 
 FloatArray = NDArray[np.float64]
 
@@ -216,3 +217,294 @@ def translation_constraint(scan_hessian: FloatArray) -> tuple[float, float]:
     smallest = max(float(eigenvalues[0]), 0.0)
     largest = float(eigenvalues[1])
     return smallest, (smallest / largest if largest > 1e-12 else 0.0)
+
+
+def surface_normals(points: FloatArray, ranges: FloatArray) -> tuple[FloatArray, NDArray[np.bool_]]:
+    """Unit normals of the surfaces under a scan's returns (base_link, in beam order) by local PCA.
+
+    Each return and its two neighbours either side form a window; the normal is the eigenvector of
+    the window's smallest covariance eigenvalue (closed form for 2×2). A window is usable when it
+    spans no more than a surface could at that range (neighbouring returns of a 1° lidar are
+    ~1.7 cm per metre of range apart; glancing incidence stretches that), and its points lie on
+    a line (smallest/largest eigenvalue ≤ 0.05); corners, edges and gaps are not.
+    """
+    count = len(points)
+    normals = np.zeros((count, 2))
+    usable = np.zeros(count, dtype=bool)
+    if count < 5:
+        return normals, usable
+    # Window sums of x, y, x², y², xy by cumulative sums: the covariance of every window at once.
+    x, y = points[:, 0], points[:, 1]
+    sums = np.zeros((count + 1, 5))
+    np.cumsum(np.stack([x, y, x * x, y * y, x * y], axis=1), axis=0, out=sums[1:])
+    window = (sums[5:] - sums[:-5]) / 5.0
+    mean_x, mean_y = window[:, 0], window[:, 1]
+    sxx = window[:, 2] - mean_x * mean_x
+    syy = window[:, 3] - mean_y * mean_y
+    sxy = window[:, 4] - mean_x * mean_y
+    half_trace = 0.5 * (sxx + syy)
+    spread = np.sqrt(np.maximum(0.25 * (sxx - syy) ** 2 + sxy**2, 0.0))
+    smallest = half_trace - spread
+    largest = half_trace + spread
+    # The eigenvector of the smallest eigenvalue: perpendicular to the principal direction.
+    angle = 0.5 * np.arctan2(2.0 * sxy, sxx - syy)
+    inner = slice(2, count - 2)
+    normals[inner, 0] = -np.sin(angle)
+    normals[inner, 1] = np.cos(angle)
+    span = np.hypot(x[4:] - x[:-4], y[4:] - y[:-4])
+    limit = 0.05 + 0.15 * ranges[inner]
+    usable[inner] = (span > 1e-6) & (span < limit) & (smallest <= 0.05 * np.maximum(largest, 1e-12))
+    return normals, usable
+
+
+class LocalPointMap:
+    """The returns of the last few keyframes in the map frame with their surface normals, for the
+    point-to-line refinement after the grid match (:func:`refine_point_to_line`).
+
+    A keyframe is taken when the pose moved ``keyframe_distance_m`` or turned
+    ``keyframe_angle_rad`` since the last one; the ``capacity`` newest are kept. When a keyframe
+    comes or goes the points are indexed for nearest-neighbour search within ``pair_distance_m``:
+    bucketed in square cells of that side for the compiled search (kernels.py), or in a k-d tree.
+    """
+
+    def __init__(
+        self, capacity: int, keyframe_distance_m: float, keyframe_angle_rad: float, pair_distance_m: float
+    ) -> None:
+        self.capacity = capacity
+        self.keyframe_distance_m = keyframe_distance_m
+        self.keyframe_angle_rad = keyframe_angle_rad
+        self.pair_distance_m = pair_distance_m
+        self._points: list[FloatArray] = []
+        self._normals: list[FloatArray] = []
+        self._last_pose: FloatArray | None = None
+        self.points = np.zeros((0, 2))
+        self.normals = np.zeros((0, 2))
+        self._tree: cKDTree | None = None
+        self._cell_origin = np.zeros(2)
+        self._cell_shape = (0, 0)  # columns, rows
+        self._cell_first = np.zeros(1, dtype=np.int64)
+        self._cell_order = np.zeros(0, dtype=np.int64)
+
+    def clear(self) -> None:
+        """Forget every keyframe (after the back end moved the trajectory under them)."""
+        self._points.clear()
+        self._normals.clear()
+        self._last_pose = None
+        self.points = np.zeros((0, 2))
+        self.normals = np.zeros((0, 2))
+        self._tree = None
+
+    @property
+    def empty(self) -> bool:
+        """True while no keyframe is held."""
+        return len(self.points) == 0
+
+    def is_due(self, pose: FloatArray) -> bool:
+        """Whether a scan at ``pose`` should become a keyframe."""
+        last = self._last_pose
+        if last is None:
+            return True
+        moved = float(np.hypot(pose[0] - last[0], pose[1] - last[1]))
+        turned = abs(float(wrap_angle(pose[2] - last[2])))
+        return moved >= self.keyframe_distance_m or turned >= self.keyframe_angle_rad
+
+    def add(self, pose: FloatArray, points: FloatArray, ranges: FloatArray, max_range_m: float) -> None:
+        """Keep a scan's returns (base_link, beam order, their ``ranges``) seen from ``pose``, those
+        within ``max_range_m`` and on a surface (far returns are too noisy for a surface's normal)."""
+        normals, usable = surface_normals(points, ranges)
+        usable &= ranges <= max_range_m
+        if np.count_nonzero(usable) < 10:
+            return
+        c, s = np.cos(pose[2]), np.sin(pose[2])
+        rotation = np.array([[c, -s], [s, c]])
+        self._points.append(points[usable] @ rotation.T + pose[:2])
+        self._normals.append(normals[usable] @ rotation.T)
+        self._last_pose = np.array(pose, dtype=np.float64)
+        if len(self._points) > self.capacity:
+            del self._points[0], self._normals[0]
+        self.points = np.ascontiguousarray(np.concatenate(self._points))
+        self.normals = np.ascontiguousarray(np.concatenate(self._normals))
+        if kernels.AVAILABLE:
+            self._index_cells()
+        else:
+            self._tree = cKDTree(self.points)
+
+    def _index_cells(self) -> None:
+        size = self.pair_distance_m
+        self._cell_origin = self.points.min(axis=0) - size
+        cells = np.floor((self.points - self._cell_origin) / size).astype(np.int64)
+        columns = int(cells[:, 0].max()) + 2
+        rows = int(cells[:, 1].max()) + 2
+        flat = cells[:, 1] * columns + cells[:, 0]
+        self._cell_order = np.argsort(flat, kind="stable").astype(np.int64)
+        counts = np.bincount(flat, minlength=columns * rows)
+        self._cell_first = np.concatenate([[0], np.cumsum(counts)]).astype(np.int64)
+        self._cell_shape = (columns, rows)
+
+    def refine_compiled(
+        self,
+        points: FloatArray,
+        weights: FloatArray,
+        pose: FloatArray,
+        inverse_variance: float,
+        cauchy_c2: float,
+        iterations: int,
+        degenerate_ratio: float,
+    ) -> None:
+        """:func:`refine_point_to_line` (remapped steps) by one compiled call, ``pose`` in place."""
+        kernels.refine_point_to_line(
+            points,
+            weights,
+            pose,
+            self.points,
+            self.normals,
+            self._cell_first,
+            self._cell_order,
+            float(self._cell_origin[0]),
+            float(self._cell_origin[1]),
+            self.pair_distance_m,
+            self._cell_shape[0],
+            self._cell_shape[1],
+            inverse_variance,
+            cauchy_c2,
+            iterations,
+            degenerate_ratio,
+            10,
+        )
+
+    def nearest(self, points: FloatArray, pose: FloatArray) -> NDArray[np.int64]:
+        """Index of the nearest kept return within the pairing distance of each scan point (base_link,
+        moved by ``pose``), −1 where there is none."""
+        if self.empty:
+            return np.full(len(points), -1, dtype=np.int64)
+        if kernels.AVAILABLE:
+            nearest = np.empty(len(points), dtype=np.int64)
+            kernels.nearest_in_cells(
+                np.ascontiguousarray(points, dtype=np.float64),
+                float(pose[0]),
+                float(pose[1]),
+                float(pose[2]),
+                self.points,
+                self._cell_first,
+                self._cell_order,
+                float(self._cell_origin[0]),
+                float(self._cell_origin[1]),
+                self.pair_distance_m,
+                self._cell_shape[0],
+                self._cell_shape[1],
+                self.pair_distance_m,
+                nearest,
+            )
+            return nearest
+        assert self._tree is not None
+        distance, index = self._tree.query(
+            transform_points(pose, points), distance_upper_bound=self.pair_distance_m
+        )
+        return np.where(np.isfinite(distance), index, -1).astype(np.int64)
+
+
+def point_to_line_normal_equations(
+    scan: FloatArray,
+    target: FloatArray,
+    normal: FloatArray,
+    weights: FloatArray,
+    pose: FloatArray,
+    inverse_variance: float,
+    cauchy_c2: float,
+) -> tuple[FloatArray, FloatArray]:
+    """H = Σ w JᵀJ and b = −Σ w J r of the point-to-line residuals r_i = n_i·(S_i(ξ) − q_i) of
+    paired returns (eq. 5; Jacobian [n_x, n_y, n·∂S_i/∂ψ], eq. 11 with n in place of ∇M),
+    w_i = weight_i / σ² / (1 + r_i²/c²) (Cauchy)."""
+    hessian = np.zeros((3, 3))
+    rhs = np.zeros(3)
+    if kernels.AVAILABLE:
+        kernels.point_to_line_normal_equations(
+            scan,
+            target,
+            normal,
+            weights,
+            float(pose[0]),
+            float(pose[1]),
+            float(pose[2]),
+            inverse_variance,
+            cauchy_c2,
+            hessian,
+            rhs,
+        )
+        return hessian, rhs
+    c, s = np.cos(pose[2]), np.sin(pose[2])
+    moved_x = pose[0] + c * scan[:, 0] - s * scan[:, 1]
+    moved_y = pose[1] + s * scan[:, 0] + c * scan[:, 1]
+    residual = normal[:, 0] * (moved_x - target[:, 0]) + normal[:, 1] * (moved_y - target[:, 1])
+    jacobian = np.empty((len(scan), 3))
+    jacobian[:, 0] = normal[:, 0]
+    jacobian[:, 1] = normal[:, 1]
+    jacobian[:, 2] = normal[:, 0] * (-s * scan[:, 0] - c * scan[:, 1]) + normal[:, 1] * (
+        c * scan[:, 0] - s * scan[:, 1]
+    )
+    w = weights * inverse_variance / (1.0 + residual * residual / cauchy_c2)
+    weighted = jacobian * w[:, None]
+    return weighted.T @ jacobian, -(weighted.T @ residual)
+
+
+def refine_point_to_line(
+    local_map: LocalPointMap,
+    points: FloatArray,
+    pose: FloatArray,
+    sigma_m: float,
+    iterations: int,
+    degenerate_ratio: float,
+    weights: FloatArray | None = None,
+) -> FloatArray:
+    """The grid-matched pose refined by point-to-line ICP against the local keyframes' returns.
+
+    The grid matcher aims at occupied cell centres, not at the surfaces (up to ~0.4 cell off);
+    the keyframes' returns lie on the surfaces. Each return s_i of the scan, moved by the pose
+    (Hector eq. 5), is paired once with its nearest keyframe return q_i within the map's pairing
+    distance; the residual is its distance to the line through q_i along that surface,
+    r_i = n_i·(S_i(ξ) − q_i). Gauss-Newton on Σ w_i r_i² / σ² with Cauchy weights (c = 2σ)
+    against wrong pairs, the pairs kept for all ``iterations`` (the grid match is already within
+    a few centimetres).
+
+    Degeneracy by solution remapping (Zhang, Kaess & Singh 2016): the step is taken only along
+    the eigenvectors of H whose eigenvalue is at least ``degenerate_ratio`` of the largest; along
+    the others — a corridor's axis, where the lines say nothing and their normals' noise would
+    say something false — the grid-matched pose, which holds the odometry prior, is kept.
+    """
+    if local_map.empty or len(points) < 10:
+        return pose
+    pose = np.array(pose, dtype=np.float64)
+    if kernels.AVAILABLE:
+        local_map.refine_compiled(
+            np.ascontiguousarray(points, dtype=np.float64),
+            np.ones(len(points)) if weights is None else np.ascontiguousarray(weights, dtype=np.float64),
+            pose,
+            1.0 / (sigma_m * sigma_m),
+            (2.0 * sigma_m) ** 2,
+            iterations,
+            degenerate_ratio,
+        )
+        return pose
+    nearest = local_map.nearest(points, pose)
+    paired = nearest >= 0
+    if np.count_nonzero(paired) < 10:
+        return pose
+    scan = np.ascontiguousarray(points[paired])
+    target = local_map.points[nearest[paired]]
+    normal = local_map.normals[nearest[paired]]
+    point_weights = np.ones(len(scan)) if weights is None else np.ascontiguousarray(weights[paired])
+    inverse_variance = 1.0 / (sigma_m * sigma_m)
+    cauchy_c2 = (2.0 * sigma_m) ** 2
+    for _ in range(iterations):
+        hessian, rhs = point_to_line_normal_equations(
+            scan, target, normal, point_weights, pose, inverse_variance, cauchy_c2
+        )
+        eigenvalues, eigenvectors = np.linalg.eigh(hessian)
+        if eigenvalues[-1] <= 0:
+            break
+        strong = eigenvalues >= degenerate_ratio * eigenvalues[-1]
+        basis = eigenvectors[:, strong]
+        step = basis @ ((basis.T @ rhs) / eigenvalues[strong])
+        pose = pose + step
+        pose[2] = wrap_angle(pose[2])
+    return pose

@@ -1,9 +1,11 @@
 """Online 2D SLAM: the post-processing front end, one scan at a time, with one map that keeps growing.
 
 :class:`OnlineSlam` runs the same steps as :func:`roverscan.slam.run_slam` for each scan as it
-arrives — odometry prediction, returns into base_link de-skewed to the stamp, Gauss-Newton
-scan-to-map matching with the odometry prior (Hector eq. 1–11, ``slam.matcher``), map update
-after enough motion (``slam.pipeline.update_map``) — built from the same functions and the same
+arrives — odometry prediction (its length scale calibrated online, ``pipeline.OdometryScale``),
+returns into base_link de-skewed to the stamp, Gauss-Newton scan-to-map matching with the odometry
+prior (Hector eq. 1–11, ``slam.matcher``), the point-to-line refinement against the last
+keyframes' returns (``matcher.refine_point_to_line``), map update after enough motion
+(``slam.pipeline.update_map``) — built from the same functions and the same
 :class:`~roverscan.slam.config.SlamConfig`, so a live map and a processed map of one drive agree
 up to the back end. The back end (keyframes, loop closure, map rebuild) is not run online: the
 live map is the front end's, as an operator needs it while driving.
@@ -27,12 +29,16 @@ from roverscan.session.records import LaserScan, Odometry
 from roverscan.slam.config import SlamConfig
 from roverscan.slam.deskew import mount_pose_array
 from roverscan.slam.grid import OccupancyGrid
+from roverscan.slam.matcher import LocalPointMap
 from roverscan.slam.pipeline import (
     _MIN_POINTS_TO_MATCH,
+    OdometryScale,
     deskewed_returns,
     match_with_prior,
+    new_local_point_map,
     new_map_levels,
     odometry_information,
+    refine_and_remember,
     update_map,
 )
 from roverscan.slam.se2 import PoseTrack, compose, exp_twist, log_pose, relative, wrap_angle
@@ -60,6 +66,8 @@ class OnlineSlam:
         self._previous_odometry_pose: FloatArray | None = None
         self._last_update_pose: FloatArray | None = None
         self._grid: OccupancyGrid | None = None
+        self._local_map: LocalPointMap | None = None  # made at the first scan, for its scanner's reach
+        self._odometry_scale = OdometryScale(self.config.scale_calibration_prior_m)
         self.map_updates = 0
 
     # ----------------------------------------------------------------------------- inputs
@@ -95,6 +103,8 @@ class OnlineSlam:
             )
         config = self.config
         k = len(self._stamps)
+        if k == 0:
+            self._local_map = new_local_point_map(config, float(scan.range_max))
         track = self._odometry_track()
         odometry_pose = track.at(np.array([scan.stamp]))[0] if track is not None else None
 
@@ -104,10 +114,13 @@ class OnlineSlam:
             dt = self._stamps[-1] - self._stamps[-2]
             body_twist = log_pose(relative(self._poses[-2], self._poses[-1])) / dt
         prior_information = None
+        raw_increment: FloatArray | None = None
         if k == 0:
             predicted = np.zeros(3)
         elif odometry_pose is not None and self._previous_odometry_pose is not None:
-            increment = relative(self._previous_odometry_pose, odometry_pose)
+            raw_increment = relative(self._previous_odometry_pose, odometry_pose)
+            increment = raw_increment.copy()
+            increment[:2] *= self._odometry_scale.prediction_scale
             predicted = compose(self._poses[-1], increment)
             if config.use_odometry_prior:
                 prior_information = odometry_information(increment, config)
@@ -116,7 +129,7 @@ class OnlineSlam:
         self._previous_odometry_pose = odometry_pose
 
         # 2. Returns in base_link, de-skewed to the stamp.
-        scan_points, points = deskewed_returns(scan, self._mount, config, track, body_twist)
+        scan_points, points = deskewed_returns(scan, self._mount, config, track, body_twist, k >= 2)
 
         # 3. Scan-to-map matching with the odometry prior (Hector eq. 4–11).
         pose = predicted
@@ -124,6 +137,14 @@ class OnlineSlam:
             pose = match_with_prior(
                 self._levels, scan, scan_points, points, predicted, prior_information, config
             ).pose
+            # 3b. Point-to-line refinement against the last keyframes' returns.
+            pose = refine_and_remember(self._local_map, scan, scan_points, points, pose, config)
+        elif k == 0 and self._local_map is not None and len(points):
+            self._local_map.add(
+                pose, points, scan.ranges[scan_points.beam_order], config.refinement_max_range_m
+            )
+        if config.odometry_scale_calibration and raw_increment is not None:
+            self._odometry_scale.observe(raw_increment, relative(self._poses[-1], pose), points, config)
         self._stamps.append(float(scan.stamp))
         self._poses.append(np.asarray(pose, dtype=np.float64))
         while len(self._odometry) > 2 and self._odometry[1].stamp < scan.stamp - _ODOMETRY_KEPT_S:

@@ -31,7 +31,13 @@ from roverscan.slam.deskew import (
     sensor_position,
 )
 from roverscan.slam.grid import LogOddsGrid, OccupancyGrid
-from roverscan.slam.matcher import MatchResult, match_scan, translation_constraint
+from roverscan.slam.matcher import (
+    LocalPointMap,
+    MatchResult,
+    match_scan,
+    refine_point_to_line,
+    translation_constraint,
+)
 from roverscan.slam.se2 import (
     PoseTrack,
     compose,
@@ -193,9 +199,9 @@ class OdometryScale:
     Where the scans fix the position along the direction of travel (enough facing returns, on
     this scan and the one before, so the step is not a snap back after an unobserved stretch),
     the SLAM's step along the odometry's direction is summed against the odometry's length. The
-    scale is their ratio, with a prior of 1 worth ``prior_m`` metres, clamped to ±20 %. Along a
-    featureless corridor the prediction then follows the calibrated odometry; where the scans fix
-    the position it keeps the raw odometry (:attr:`prediction_scale`).
+    scale is their ratio, with a prior of 1 worth ``prior_m`` metres (default 0.1 m), clamped to
+    ±20 %. Along a featureless corridor the prediction then follows the calibrated odometry; where
+    the scans fix the position it keeps the raw odometry (:attr:`prediction_scale`).
     """
 
     prior_m: float
@@ -246,16 +252,29 @@ def deskewed_returns(
     config: SlamConfig,
     track: PoseTrack | None,
     body_twist: FloatArray,
+    velocity_known: bool = True,
 ) -> tuple[ScanPoints, FloatArray]:
     """A scan's usable returns in base_link, moved to the scan's stamp by the motion during the
-    revolution (from the odometry, or from the SLAM's own constant velocity ``body_twist``)."""
+    revolution: from the odometry, or from the SLAM's own constant velocity ``body_twist``, or
+    (``odometry_when_turning``) from the odometry only where it turns fast — the SLAM velocity of
+    the last two poses misses the first scans of a turn in place, which cost the corridor's map
+    ~4° of heading. Before the SLAM has two poses (``velocity_known`` False) the odometry is used
+    whatever the source, since there is no velocity yet."""
     scan_points = scan_to_base(scan, mount, config.min_range_m, min(config.max_range_m, scan.range_max))
     points = scan_points.points
     if config.deskew and len(points):
         offsets = scan.time_offsets[scan_points.beam_order]
-        if track is not None and config.deskew_source == "odometry":
+        motion: FloatArray | None = None
+        use_odometry = track is not None and (config.deskew_source != "slam_velocity" or not velocity_known)
+        if track is not None and use_odometry and config.deskew_source == "odometry_when_turning":
+            if velocity_known:
+                first, last = float(offsets.min()), float(offsets.max())
+                ends = track.at(scan.stamp + np.array([first, last]))
+                turn = abs(float(wrap_angle(ends[1, 2] - ends[0, 2])))
+                use_odometry = last > first and turn >= config.deskew_turn_rate_rad_s * (last - first)
+        if track is not None and use_odometry:
             motion = motion_from_odometry(track, scan.stamp, offsets)
-        else:
+        if motion is None:
             motion = motion_from_velocity(body_twist, offsets)
         points = deskew(points, motion)
     return scan_points, points
@@ -289,6 +308,54 @@ def match_with_prior(
     )
 
 
+def new_local_point_map(config: SlamConfig, scanner_range_m: float) -> LocalPointMap | None:
+    """The keyframe returns the point-to-line refinement matches against; None when it is off or the
+    scanner reaches farther than ``refinement_max_scanner_range_m`` (``scanner_range_m``: its
+    range_max)."""
+    if not config.point_refinement or scanner_range_m > config.refinement_max_scanner_range_m:
+        return None
+    return LocalPointMap(
+        config.refinement_keyframes,
+        config.refinement_keyframe_distance_m,
+        config.refinement_keyframe_angle_rad,
+        config.refinement_max_distance_m,
+    )
+
+
+def refine_and_remember(
+    local_map: LocalPointMap | None,
+    scan: LaserScan,
+    scan_points: ScanPoints,
+    points: FloatArray,
+    pose: FloatArray,
+    config: SlamConfig,
+) -> FloatArray:
+    """The grid-matched ``pose`` refined point-to-line against the local keyframes (returns within
+    the refinement's range, range-weighted as in the grid match), and the scan kept as a keyframe
+    when one is due."""
+    if local_map is None:
+        return pose
+    ranges = scan.ranges[scan_points.beam_order]
+    near = ranges <= config.refinement_max_range_m
+    refined = refine_point_to_line(
+        local_map,
+        points[near],
+        pose,
+        config.refinement_sigma_m,
+        config.refinement_iterations,
+        config.refinement_degenerate_ratio,
+        range_weights(ranges[near], config.range_weight_m),
+    )
+    moved = float(np.hypot(refined[0] - pose[0], refined[1] - pose[1]))
+    if moved > config.refinement_max_correction_m or abs(float(wrap_angle(refined[2] - pose[2]))) > (
+        config.refinement_max_correction_rad
+    ):
+        refined = pose  # more than a sub-cell correction: wrong pairs, the grid's pose stands
+    if local_map.is_due(refined):
+        local_map.add(refined, points, ranges, config.refinement_max_range_m)
+    return refined
+
+
 def run_slam(
     scans: Sequence[LaserScan],
     odometry: Sequence[Odometry] | None,
@@ -317,6 +384,7 @@ def run_slam(
     scan_keyframe = np.zeros(count, dtype=np.intp)
     scan_offsets = np.zeros((count, 3))
     odometry_scale = OdometryScale(config.scale_calibration_prior_m)
+    local_map = new_local_point_map(config, float(np.median([s.range_max for s in scans])))
 
     for k, scan in enumerate(scans):
         # 1. Prediction: odometry increment (its length calibrated), or constant velocity.
@@ -339,15 +407,17 @@ def run_slam(
             predicted = compose(poses[k - 1], exp_twist(body_twist * (stamps[k] - stamps[k - 1])))
 
         # 2. Returns in base_link, de-skewed to the stamp.
-        scan_points, points = deskewed_returns(scan, mount, config, track, body_twist)
+        scan_points, points = deskewed_returns(scan, mount, config, track, body_twist, k >= 2)
 
         # 3. Scan-to-map matching with the odometry prior.
         pose = predicted
         if k > 0 and len(points) >= _MIN_POINTS_TO_MATCH:
             result = match_with_prior(levels, scan, scan_points, points, predicted, prior_information, config)
-            pose = result.pose
             # 4. Degeneracy of the scan's own information.
             min_information[k], degeneracy[k] = translation_constraint(result.scan_hessian)
+            pose = refine_and_remember(local_map, scan, scan_points, points, result.pose, config)
+        elif k == 0 and local_map is not None and len(points):
+            local_map.add(pose, points, scan.ranges[scan_points.beam_order], config.refinement_max_range_m)
         poses[k] = pose
         if config.odometry_scale_calibration and raw_increment is not None and k > 0:
             step = relative(poses[k - 1], pose)
@@ -364,6 +434,8 @@ def run_slam(
                     poses[k] = pose
                     levels = rebuilt_map(config, keyframes, keyframe_beams, mount)
                     last_update_pose = pose.copy()
+                    if local_map is not None:
+                        local_map.clear()
             scan_keyframe[k] = len(keyframes.front_poses) - 1
             scan_offsets[k] = relative(keyframes.front_poses[-1], pose) if keyframes.front_poses else 0.0
 
