@@ -168,11 +168,15 @@ class SlamConfig(BaseModel):
         "surfaces facing the travel (nothing fixes the position along it).",
     )
     scale_calibration_prior_m: Positive = Field(
+        default=2.0, description="Weight of the prior scale 1, in metres of calibrated travel."
+    )
+    scale_calibration_prior_refined_m: Positive = Field(
         default=0.1,
-        description="Weight of the prior scale 1, in metres of calibrated travel: enough to keep the "
-        "first centimetres from setting a wild scale, little beside the few metres an end wall "
-        "calibrates (2 m pulled a 3.4 m calibration 37 % of the way back to 1; featureless corridor "
-        "front-end ATE 13.4/20.8/26.5 → 4.9/13.7/6.2 cm, seeds 1–3).",
+        description="The same weight where the point-to-line refinement runs: its steps along an end "
+        "wall are good to millimetres, so the few metres an end wall calibrates can be trusted (2 m "
+        "pulled a 3.4 m calibration 37 % of the way back to 1; featureless corridor front-end ATE "
+        "13.4/20.8/26.5 → 4.9/13.7/6.2 cm, seeds 1–3). On the grid alone a SICK log's 0.7 m steps "
+        "are noisier: ACES's loops failed (3.8 m) with 0.1 m, so there the 2 m stays.",
     )
     odometry_sigma_translation_min_m: Positive = Field(
         default=0.005, description="Floor of the translation σ of any increment."

@@ -67,7 +67,7 @@ class OnlineSlam:
         self._last_update_pose: FloatArray | None = None
         self._grid: OccupancyGrid | None = None
         self._local_map: LocalPointMap | None = None  # made at the first scan, for its scanner's reach
-        self._odometry_scale = OdometryScale(self.config.scale_calibration_prior_m)
+        self._odometry_scale = OdometryScale(self.config.scale_calibration_prior_m)  # set at the first scan
         self.map_updates = 0
 
     # ----------------------------------------------------------------------------- inputs
@@ -105,6 +105,8 @@ class OnlineSlam:
         k = len(self._stamps)
         if k == 0:
             self._local_map = new_local_point_map(config, float(scan.range_max))
+            if self._local_map is not None:
+                self._odometry_scale = OdometryScale(config.scale_calibration_prior_refined_m)
         track = self._odometry_track()
         odometry_pose = track.at(np.array([scan.stamp]))[0] if track is not None else None
 

@@ -199,9 +199,10 @@ class OdometryScale:
     Where the scans fix the position along the direction of travel (enough facing returns, on
     this scan and the one before, so the step is not a snap back after an unobserved stretch),
     the SLAM's step along the odometry's direction is summed against the odometry's length. The
-    scale is their ratio, with a prior of 1 worth ``prior_m`` metres (default 0.1 m), clamped to
-    ±20 %. Along a featureless corridor the prediction then follows the calibrated odometry; where
-    the scans fix the position it keeps the raw odometry (:attr:`prediction_scale`).
+    scale is their ratio, with a prior of 1 worth ``prior_m`` metres (0.1 m with the point-to-line
+    refinement, else 2 m), clamped to ±20 %. Along a featureless corridor the prediction then
+    follows the calibrated odometry; where the scans fix the position it keeps the raw odometry
+    (:attr:`prediction_scale`).
     """
 
     prior_m: float
@@ -262,7 +263,8 @@ def deskewed_returns(
     whatever the source, since there is no velocity yet."""
     scan_points = scan_to_base(scan, mount, config.min_range_m, min(config.max_range_m, scan.range_max))
     points = scan_points.points
-    if config.deskew and len(points):
+    # A scanner without per-sample times (CARMEN logs: offsets all 0) needs no de-skew.
+    if config.deskew and len(points) and np.any(scan.time_offsets):
         offsets = scan.time_offsets[scan_points.beam_order]
         motion: FloatArray | None = None
         use_odometry = track is not None and (config.deskew_source != "slam_velocity" or not velocity_known)
@@ -383,8 +385,10 @@ def run_slam(
     keyframe_beams: list[tuple[NDArray[np.intp], int]] = []
     scan_keyframe = np.zeros(count, dtype=np.intp)
     scan_offsets = np.zeros((count, 3))
-    odometry_scale = OdometryScale(config.scale_calibration_prior_m)
     local_map = new_local_point_map(config, float(np.median([s.range_max for s in scans])))
+    odometry_scale = OdometryScale(
+        config.scale_calibration_prior_m if local_map is None else config.scale_calibration_prior_refined_m
+    )
 
     for k, scan in enumerate(scans):
         # 1. Prediction: odometry increment (its length calibrated), or constant velocity.
