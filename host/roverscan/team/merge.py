@@ -364,8 +364,8 @@ def rebuilt_cloud(rover: RoverMap, joint: JointGraph, placement: FloatArray) -> 
     scan pose nearest to it in the plane — the pose it was seen from for the vertical lidar's
     sweep, which makes up the walls — or the cloud moved rigidly (eq. 9) when the graph left the
     rover where it was. Building the cloud again from every sample with the corrected poses
-    (eq. 2–4) gave the same wall RMSE within 0.2 cm in every built-in world (docs/team.md) and
-    cost most of the merge (new-building: 4.6 of 6.0 s CPU)."""
+    (eq. 2–4) gave the same wall RMSE within 0.2 cm in every built-in world and cost most of the
+    merge (new-building ×3: 2.2 of 7.0 s CPU; docs/team.md)."""
     from roverscan.cloud.build import Cloud
 
     cloud = rover.cloud
