@@ -23,6 +23,7 @@ from roverscan.errors import RoverscanError
 from roverscan.session.inputs import SlamInput, open_slam_input
 from roverscan.slam.config import SlamConfig
 from roverscan.slam.evaluation import (
+    SICK_LOG_CONFIG,
     OdometryDriftModel,
     consecutive_pairs,
     drifting_odometry,
@@ -41,21 +42,7 @@ def config_for(data: SlamInput) -> SlamConfig:
     reach = float(np.median([s.range_max for s in data.scans]))
     if reach <= 15.0:
         return SlamConfig()
-    # Long-range scanners sit on robots that cover more ground between revisits, so the front end's
-    # drift at a loop is larger: search twice as far (ACES loops 1.6 m → 0.033 m, Freiburg 079 the
-    # same 0.037 m; docs/slam.md).
-    return SlamConfig(
-        min_range_m=0.1,
-        max_range_m=min(reach, 25.0),
-        initial_map_size_m=40.0,
-        loop_search_radius_m=5.0,
-        loop_window_m=2.0,
-        # Robots carrying such scanners have wheel odometry whose heading is good to a milliradian
-        # over a scan's few centimetres; the rover's 5 mrad floor (40-count encoders) would throw
-        # that away (Freiburg 079 consecutive 0.37° → 0.30°). A 2 mm translation floor as well
-        # broke ACES's loops (0.03 → 0.92 m), so that floor stays at 5 mm.
-        odometry_sigma_rotation_min_rad=0.001,
-    )
+    return SICK_LOG_CONFIG.model_copy(update={"max_range_m": min(reach, SICK_LOG_CONFIG.max_range_m)})
 
 
 def write_tum(path: Path, stamp_texts: list[str], poses: NDArray[np.float64]) -> None:

@@ -23,9 +23,25 @@ from roverscan.slam.se2 import compose, relative, wrap_angle
 FloatArray = NDArray[np.float64]
 IndexPairs = NDArray[np.intp]
 
-# The SLAM settings for the SICK LMS logs (CARMEN): the scanner reaches 80 m and its near returns
-# start at centimetres, and the maps span tens of metres.
-SICK_LOG_CONFIG = SlamConfig(min_range_m=0.1, max_range_m=25.0, initial_map_size_m=40.0)
+# The SLAM settings for long-range scanners such as the SICK LMS of the CARMEN logs (the scanner
+# reaches 80 m, its near returns start at centimetres, the maps span tens of metres); `roverscan
+# slam` and `roverscan bench slam` take them for inputs whose lidar reaches beyond 15 m
+# (slam.cli.config_for), bench/slam_carmen.py for the CARMEN logs.
+SICK_LOG_CONFIG = SlamConfig(
+    min_range_m=0.1,
+    max_range_m=25.0,
+    initial_map_size_m=40.0,
+    # Robots carrying such scanners cover more ground between revisits, so the front end's drift
+    # at a loop is larger: search twice as far (ACES loops 1.6 m → 0.033 m, Freiburg 079 the same
+    # 0.037 m; docs/slam.md).
+    loop_search_radius_m=5.0,
+    loop_window_m=2.0,
+    # Their wheel odometry's heading is good to a milliradian over a scan's few centimetres; the
+    # rover's 5 mrad floor (40-count encoders) would throw that away (Freiburg 079 consecutive
+    # 0.37° → 0.30°). A 2 mm translation floor as well broke ACES's loops (0.03 → 0.92 m), so that
+    # floor stays at 5 mm.
+    odometry_sigma_rotation_min_rad=0.001,
+)
 
 
 @dataclass(frozen=True)
