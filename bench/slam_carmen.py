@@ -3,7 +3,8 @@
 Prints, per log and for the SLAM and the odometry it started from, the relative pose error in the
 manner of Kümmerle et al. 2009 (mean ± std of translation and rotation error) over consecutive
 scan pairs and over "loop" pairs (closer than 1.5 m in the reference but more than 60 scans apart),
-the ATE after rigid alignment, throughput (scans/s) and peak memory (tracemalloc) of the SLAM.
+the ATE after rigid alignment, throughput (scans/s of CPU time) and peak memory (tracemalloc) of the
+SLAM.
 The reference is the log's corrected pose, itself an estimate (not surveyed ground truth).
 
     .venv/bin/python bench/slam_carmen.py [--logs DIR] [--scans N]
@@ -74,15 +75,15 @@ def main() -> None:
         elapsed = time.perf_counter() - started
         _, peak = tracemalloc.get_traced_memory()
         tracemalloc.stop()
-        # Throughput without the tracer's overhead.
-        started = time.perf_counter()
+        # Throughput without the tracer's overhead, in CPU time (the machine is shared).
+        started = time.process_time()
         run_slam(scans, odometry, Mount(), SICK_LOG_CONFIG)
-        untraced = time.perf_counter() - started
+        untraced = time.process_time() - started
         print(f"{name}: {len(scans)} scans, {len(loops)} loop pairs")
         print(describe("SLAM", result.poses, reference, loops))
         print(describe("odometry", odometry_poses, reference, loops))
         print(
-            f"  {len(scans) / untraced:.0f} scans/s ({len(scans) / elapsed:.0f} traced), "
+            f"  {len(scans) / untraced:.0f} scans/s of CPU time ({len(scans) / elapsed:.0f} traced, wall), "
             f"peak memory {peak / 1e6:.1f} MB, map {result.grid.probabilities.shape} at "
             f"{result.grid.resolution} m, degeneracy median {np.median(result.degeneracy[1:]):.2f}"
         )
