@@ -45,7 +45,7 @@ if TYPE_CHECKING:
 ICP_MIN_FITNESS = 0.3
 ICP_MAX_MAHALANOBIS = 3.0
 # ICP runs on the clouds within this distance (m) of rover A at the meeting.
-ICP_RADIUS_M = 6.0
+ICP_RADIUS_M = 4.0
 # Fewest sightings (both rovers together) for a meeting estimate.
 MIN_SIGHTINGS = 3
 # Scans are searched from this long before the encounter's start to this long after its end.
