@@ -64,7 +64,7 @@ class MeasureParams:
     # a "plane" gathered from perpendicular faces (a window's sill and reveals) is as thick as
     # its band, a wall is as thick as the range noise.
     max_wall_rms_factor: float = 2.0
-    wall_rms_allowance_m: float = 0.01  # 5 mm lost the new building's south wall (21.0 mm against 20.6)
+    wall_rms_allowance_m: float = 0.005
 
 
 @dataclass
