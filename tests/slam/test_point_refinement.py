@@ -15,7 +15,7 @@ from roverscan.slam import kernels
 from roverscan.slam.config import SlamConfig
 from roverscan.slam.deskew import scan_to_base
 from roverscan.slam.matcher import LocalPointMap, refine_point_to_line, surface_normals
-from roverscan.slam.pipeline import deskewed_returns, odometry_track
+from roverscan.slam.pipeline import deskewed_returns, odometry_track, refine_and_remember
 
 CONFIG = SlamConfig()
 
@@ -107,3 +107,21 @@ def test_deskew_follows_the_odometry_in_a_fast_turn_and_the_slam_velocity_otherw
         expected = np.interp(bearing, ideal.angles[order], ideal.ranges[order])
         error = float(np.median(np.abs(np.hypot(points[:, 0], points[:, 1]) - expected)))
         assert (error < 0.01) == expect_close, (source, error)
+
+
+def test_a_standing_rover_keeps_its_grid_pose_and_a_moving_one_is_refined() -> None:
+    truth = np.array([0.5, 0.3, 0.05])
+    local_map = keyframe_map(room_segments(), [truth + np.array([-0.3 * k, 0.0, 0.0]) for k in range(3)])
+    scan = synthetic_scan(
+        room_segments(), static_pose(truth), 0.0, noise=0.003, rng=np.random.default_rng(14)
+    )
+    returns = scan_to_base(scan, np.zeros(3), 0.15, 12.0)
+    grid_pose = truth + np.array([0.02, -0.015, 0.004])
+    standing = refine_and_remember(
+        local_map, scan, returns, returns.points, grid_pose, CONFIG, np.array([0.0, 0.0, 0.0])
+    )
+    np.testing.assert_array_equal(standing, grid_pose)
+    moving = refine_and_remember(
+        local_map, scan, returns, returns.points, grid_pose, CONFIG, np.array([0.045, 0.0, 0.0])
+    )
+    assert np.hypot(*(moving[:2] - truth[:2])) < 0.003

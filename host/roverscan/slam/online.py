@@ -140,7 +140,9 @@ class OnlineSlam:
                 self._levels, scan, scan_points, points, predicted, prior_information, config
             ).pose
             # 3b. Point-to-line refinement against the last keyframes' returns.
-            pose = refine_and_remember(self._local_map, scan, scan_points, points, pose, config)
+            pose = refine_and_remember(
+                self._local_map, scan, scan_points, points, pose, config, raw_increment
+            )
         elif k == 0 and self._local_map is not None and len(points):
             self._local_map.add(
                 pose, points, scan.ranges[scan_points.beam_order], config.refinement_max_range_m

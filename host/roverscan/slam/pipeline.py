@@ -331,11 +331,17 @@ def refine_and_remember(
     points: FloatArray,
     pose: FloatArray,
     config: SlamConfig,
+    odometry_step: FloatArray | None = None,
 ) -> FloatArray:
     """The grid-matched ``pose`` refined point-to-line against the local keyframes (returns within
     the refinement's range, range-weighted as in the grid match), and the scan kept as a keyframe
     when one is due."""
     if local_map is None:
+        return pose
+    if odometry_step is not None and _standing(odometry_step):
+        # A standing rover's pose is its last: refining the same scene against the same keyframe
+        # scan after scan let the refinement's small bias accumulate (a waiting rover crept 2.6 cm
+        # and 1.3° in 7 s, then snapped back at the correction limit).
         return pose
     ranges = scan.ranges[scan_points.beam_order]
     near = ranges <= config.refinement_max_range_m
@@ -356,6 +362,11 @@ def refine_and_remember(
     if local_map.is_due(refined):
         local_map.add(refined, points, ranges, config.refinement_max_range_m)
     return refined
+
+
+def _standing(odometry_step: FloatArray) -> bool:
+    """Whether an odometry step (dx, dy, dψ) is no motion at all (below 1 mm and 1 mrad)."""
+    return bool(np.hypot(odometry_step[0], odometry_step[1]) < 1e-3 and abs(odometry_step[2]) < 1e-3)
 
 
 def run_slam(
@@ -419,7 +430,9 @@ def run_slam(
             result = match_with_prior(levels, scan, scan_points, points, predicted, prior_information, config)
             # 4. Degeneracy of the scan's own information.
             min_information[k], degeneracy[k] = translation_constraint(result.scan_hessian)
-            pose = refine_and_remember(local_map, scan, scan_points, points, result.pose, config)
+            pose = refine_and_remember(
+                local_map, scan, scan_points, points, result.pose, config, raw_increment
+            )
         elif k == 0 and local_map is not None and len(points):
             local_map.add(pose, points, scan.ranges[scan_points.beam_order], config.refinement_max_range_m)
         poses[k] = pose
