@@ -90,7 +90,16 @@ class Submap:
         self.field = np.exp(-0.5 * (distance / settings.field_sigma_m) ** 2).astype(np.float32)
         self.points = points
         self.tree = cKDTree(points)
-        self.normals = _normals(points, self.tree) if normals is None else normals
+        if normals is None:
+            normals = _normals(points, self.tree)
+        else:
+            # Returns whose scan gave no neighbours close enough for a normal (sparse beams far
+            # away, a lone return) take theirs from the submap's nearest points.
+            missing = np.flatnonzero(~np.isfinite(normals[:, 0]))
+            if len(missing):
+                normals = normals.copy()
+                normals[missing] = _normals(points, self.tree, at=missing)
+        self.normals = normals
 
     def correlative_search(
         self, scan: FloatArray, guess: FloatArray, window: tuple[float, float] | None = None
@@ -241,10 +250,12 @@ def scan_normals(points: FloatArray, half_window: int = 3, max_gap_m: float = 0.
     """Unit surface normals of one scan's returns (N, 2, in beam order) from the scatter of each
     return's neighbours along the scan (±``half_window`` returns, those within ``max_gap_m`` of
     it), as point-to-line ICP takes them from the reference scan (Censi 2008). Computed once per
-    keyframe and moved with it, so a submap needs no neighbour search of its own."""
+    keyframe and moved with it, so a submap needs no neighbour search of its own. NaN where fewer
+    than two neighbours are that close (the submap then finds the normal among its points): on
+    the 180-beam SICK scans of ACES such returns, given an arbitrary normal, lost its loops."""
     count = len(points)
-    if count < 2:
-        return np.tile(np.array([[1.0, 0.0]]), (count, 1))
+    if count < 3:
+        return np.full((count, 2), np.nan)
     offsets = np.arange(-half_window, half_window + 1)
     index = np.clip(np.arange(count)[:, None] + offsets[None, :], 0, count - 1)
     patch = points[index] - points[:, None, :]
@@ -256,12 +267,17 @@ def scan_normals(points: FloatArray, half_window: int = 3, max_gap_m: float = 0.
     syy = np.einsum("nk,nk->n", centred[..., 1], centred[..., 1])
     sxy = np.einsum("nk,nk->n", centred[..., 0], centred[..., 1])
     direction = 0.5 * np.arctan2(2.0 * sxy, sxx - syy)
-    return np.stack([-np.sin(direction), np.cos(direction)], axis=-1)
+    normals = np.stack([-np.sin(direction), np.cos(direction)], axis=-1)
+    normals[weight[:, 0] < 3] = np.nan
+    return normals
 
 
-def _normals(points: FloatArray, tree: cKDTree, neighbours: int = 6) -> FloatArray:
-    """Unit normals of the surface through each point from its nearest neighbours' scatter."""
-    _, index = tree.query(points, k=min(neighbours, len(points)))
+def _normals(
+    points: FloatArray, tree: cKDTree, neighbours: int = 6, at: NDArray[np.intp] | None = None
+) -> FloatArray:
+    """Unit normals of the surface through each point (or the points ``at``) from its nearest
+    neighbours' scatter."""
+    _, index = tree.query(points if at is None else points[at], k=min(neighbours, len(points)))
     patch = points[index] - points[index].mean(axis=1, keepdims=True)
     sxx = np.einsum("nk,nk->n", patch[:, :, 0], patch[:, :, 0])
     syy = np.einsum("nk,nk->n", patch[:, :, 1], patch[:, :, 1])
