@@ -121,10 +121,12 @@ def run_bench(
     synthetic_odometry: bool,
     measure_memory: bool,
     config: SlamConfig,
+    model: OdometryDriftModel | None = None,
 ) -> tuple[SlamResult, list[str]]:
-    """Run the SLAM on ``data`` and return the result with the report's lines."""
+    """Run the SLAM on ``data`` and return the result with the report's lines; ``model`` is the
+    drift of the synthesised odometry (default :class:`OdometryDriftModel`)."""
     stamps = np.array([s.stamp for s in data.scans])
-    model = OdometryDriftModel()
+    model = model or OdometryDriftModel()
     odometry = drifting_odometry(stamps, reference, model) if synthetic_odometry else data.odometry
     started = time.perf_counter()
     cpu_started = time.process_time()
@@ -170,6 +172,9 @@ def bench_slam(
     ] = True,
     memory: Annotated[bool, typer.Option(help="Also measure peak memory (runs the SLAM twice).")] = True,
     loop_closure: Annotated[bool, typer.Option(help="Pose-graph back end with loop closure.")] = True,
+    odometry_seed: Annotated[
+        int, typer.Option(help="Seed of the synthesised odometry's noise.")
+    ] = OdometryDriftModel().seed,
 ) -> None:
     """Relative pose error (Kümmerle et al. 2009), throughput and peak memory of the SLAM."""
     data = open_slam_input(log)
@@ -188,7 +193,8 @@ def bench_slam(
     else:
         raise RoverscanError(f"{log} carries no reference poses; give one with --reference TRAJ.tum")
     config = config_for(data).model_copy(update={"loop_closure": loop_closure})
-    _, lines = run_bench(data, ref, synthetic_odometry, memory, config)
+    model = OdometryDriftModel(seed=odometry_seed)
+    _, lines = run_bench(data, ref, synthetic_odometry, memory, config, model)
     for line in lines:
         typer.echo(line)
 
