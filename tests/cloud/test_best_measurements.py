@@ -87,3 +87,17 @@ def test_build_cloud_keeps_the_best_measurements_by_default() -> None:
     assert len(cloud.points) == 1 and cloud.raw_samples == 2
     everything = build_cloud(streams, rover, poses, voxel_m=0.0, best_of_cell_m=0.0)
     assert len(everything.points) == 2
+
+
+def test_each_point_knows_the_direction_towards_the_lidar_that_measured_it() -> None:
+    from roverscan.cloud.build import merge_clouds
+
+    rover = RoverConfig()
+    left = LaserScan(0.0, np.array([math.pi / 2]), np.array([1.0]), np.zeros(1), np.zeros(1))
+    streams = RoverStreams("r1", horizontal_scans=[left])
+    cloud = build_cloud(streams, rover, lambda t: np.zeros((len(t), 3)), voxel_m=0.02)
+    assert cloud.view is not None
+    np.testing.assert_allclose(cloud.view, [[0.0, -1.0, 0.0]], atol=1e-9)  # the wall at y = 1 seen from y = 0
+    merged = merge_clouds([cloud, cloud])
+    assert merged.view is not None and np.allclose(merged.view, [[0.0, -1.0, 0.0]])
+    assert cloud.select(np.array([False])).view is not None

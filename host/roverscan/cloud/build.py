@@ -26,7 +26,7 @@ from roverscan.cloud.transforms import (
     lidar_to_base,
     vertical_points_in_horizontal_frame,
 )
-from roverscan.cloud.voxel import best_measurements, range_sigma, voxel_downsample
+from roverscan.cloud.voxel import best_measurements, range_sigma, voxel_downsample, voxel_means
 from roverscan.config.rover import LidarSpec, RoverConfig
 from roverscan.errors import RoverscanError
 from roverscan.progress import ProgressCallback
@@ -68,12 +68,18 @@ class Cloud:
     sample_counts: NDArray[np.int64]
     voxel_m: float = 0.0
     raw_samples: int = 0
+    # (N, 3) mean unit vector from each point towards the lidar that measured it (the side a
+    # surface was seen from), or None when not known.
+    view: FloatArray | None = None
 
     def __post_init__(self) -> None:
         if self.points.ndim != 2 or self.points.shape[1] != 3:
             raise ValueError(f"cloud points must have shape (N, 3), not {self.points.shape}")
         if not (len(self.source) == len(self.sample_counts) == len(self.points)):
             raise ValueError("cloud points, source and sample_counts must have equal lengths")
+        if self.view is not None and self.view.shape != self.points.shape:
+            # The points were replaced (``dataclasses.replace``) without their view vectors.
+            self.view = None
 
     def __len__(self) -> int:
         return len(self.points)
@@ -96,6 +102,7 @@ class Cloud:
             self.sample_counts[mask],
             self.voxel_m,
             int(self.sample_counts[mask].sum()),
+            None if self.view is None else self.view[mask],
         )
 
     @property
@@ -216,21 +223,24 @@ def build_cloud(
     in_map = base_to_map(in_base[has_pose], poses[has_pose])  # S_G, eq. 4
     source = source[has_pose]
     raw_samples = len(in_map)
+    origins = lidar_to_base(np.concatenate(h_origins + v_origins), rover.horizontal_lidar.mount)
+    origins = base_to_map(origins[has_pose], poses[has_pose])
     if best_of_cell_m > 0:
-        origins = lidar_to_base(np.concatenate(h_origins + v_origins), rover.horizontal_lidar.mount)
-        origins = base_to_map(origins[has_pose], poses[has_pose])
         precise = PRECISE_SIGMA_FACTOR * max(
             rover.horizontal_lidar.spec.near_sigma_m, rover.vertical_lidar.spec.near_sigma_m
         )
         best = best_measurements(in_map, origins, sigmas[has_pose], precise, best_of_cell_m)
-        in_map, source = in_map[best], source[best]
+        in_map, source, origins = in_map[best], source[best], origins[best]
+    towards = origins - in_map
+    towards /= np.maximum(np.linalg.norm(towards, axis=1), 1e-9)[:, None]
     if progress:
         progress(label, 0.75)
     if voxel_m > 0:
         pts, src, counts = voxel_downsample(in_map, source, voxel_m)
-        cloud = Cloud(pts, src, counts, voxel_m, raw_samples)
+        view = voxel_means(in_map, source, voxel_m, towards)
+        cloud = Cloud(pts, src, counts, voxel_m, raw_samples, view)
     else:
-        cloud = Cloud(in_map, source, np.ones(len(in_map), np.int64), 0.0, raw_samples)
+        cloud = Cloud(in_map, source, np.ones(len(in_map), np.int64), 0.0, raw_samples, towards)
     if progress:
         progress(label, 1.0)
     return cloud
@@ -248,7 +258,11 @@ def merge_clouds(clouds: Sequence[Cloud], voxel_m: float | None = None) -> Cloud
     source = np.concatenate([c.source for c in clouds])
     counts = np.concatenate([c.sample_counts for c in clouds])
     raw = sum(c.raw_samples for c in clouds)
+    views = [c.view for c in clouds]
+    view = None if any(v is None for v in views) else np.concatenate([v for v in views if v is not None])
     if voxel <= 0 or len(points) == 0:
-        return Cloud(points, source, counts, 0.0, raw)
+        return Cloud(points, source, counts, 0.0, raw, view)
     merged, src, merged_counts = voxel_downsample(points, source, voxel, weights=counts)
-    return Cloud(merged, src, merged_counts, voxel, raw)
+    if view is not None:
+        view = voxel_means(points, source, voxel, view, weights=counts)
+    return Cloud(merged, src, merged_counts, voxel, raw, view)

@@ -16,6 +16,25 @@ from roverscan.errors import RoverscanError
 FloatArray = NDArray[np.float64]
 
 
+def _voxel_groups(
+    points: FloatArray, labels: NDArray[np.uint8], voxel_m: float
+) -> tuple[NDArray[np.int64], NDArray[np.int64]]:
+    """The (voxel, label) keys present, sorted, and each point's index into them."""
+    if not voxel_m > 0:
+        raise RoverscanError(f"voxel size must be positive, not {voxel_m} m")
+    cell = np.floor(points / voxel_m).astype(np.int64)
+    cell -= cell.min(axis=0)
+    dims = cell.max(axis=0) + 1
+    if float(np.prod(dims.astype(np.float64))) * 256 >= 2.0**62:
+        raise RoverscanError(
+            f"cloud spans {dims.tolist()} voxels of {voxel_m} m: too large for one voxel grid, "
+            "use a larger voxel size"
+        )
+    key = ((cell[:, 0] * dims[1] + cell[:, 1]) * dims[2] + cell[:, 2]) * 256 + labels
+    unique_keys, inverse = np.unique(key, return_inverse=True)
+    return unique_keys, inverse.ravel()
+
+
 def voxel_downsample(
     points: FloatArray,
     labels: NDArray[np.uint8],
@@ -36,23 +55,38 @@ def voxel_downsample(
     lab = np.asarray(labels, dtype=np.uint8)
     if len(p) == 0:
         return np.empty((0, 3)), np.empty(0, dtype=np.uint8), np.empty(0, dtype=np.int64)
-    cell = np.floor(p / voxel_m).astype(np.int64)
-    cell -= cell.min(axis=0)
-    dims = cell.max(axis=0) + 1
-    if float(np.prod(dims.astype(np.float64))) * 256 >= 2.0**62:
-        raise RoverscanError(
-            f"cloud spans {dims.tolist()} voxels of {voxel_m} m: too large for one voxel grid, "
-            "use a larger voxel size"
-        )
-    key = ((cell[:, 0] * dims[1] + cell[:, 1]) * dims[2] + cell[:, 2]) * 256 + lab
-    unique_keys, inverse = np.unique(key, return_inverse=True)
-    m = len(unique_keys)
-    w = np.ones(len(p)) if weights is None else np.asarray(weights, dtype=np.float64)
-    totals = np.bincount(inverse, weights=w, minlength=m)
-    averaged = np.empty((m, 3))
-    for axis in range(3):
-        averaged[:, axis] = np.bincount(inverse, weights=p[:, axis] * w, minlength=m) / totals
+    unique_keys, inverse = _voxel_groups(p, lab, voxel_m)
+    averaged, totals = _group_means(p, inverse, len(unique_keys), weights)
     return averaged, (unique_keys % 256).astype(np.uint8), np.rint(totals).astype(np.int64)
+
+
+def voxel_means(
+    points: FloatArray,
+    labels: NDArray[np.uint8],
+    voxel_m: float,
+    values: FloatArray,
+    weights: NDArray[np.int64] | None = None,
+) -> FloatArray:
+    """Weighted means (M, k) of per-point ``values`` (N, k) over the voxels of ``voxel_downsample``
+    (same voxels, same order)."""
+    if len(points) == 0:
+        return np.empty((0, np.shape(values)[1]))
+    unique_keys, inverse = _voxel_groups(
+        np.asarray(points, dtype=np.float64), np.asarray(labels, np.uint8), voxel_m
+    )
+    return _group_means(np.asarray(values, dtype=np.float64), inverse, len(unique_keys), weights)[0]
+
+
+def _group_means(
+    values: FloatArray, inverse: NDArray[np.int64], groups: int, weights: NDArray[np.int64] | None
+) -> tuple[FloatArray, FloatArray]:
+    """Weighted means of ``values`` per group and the groups' total weights."""
+    w = np.ones(len(values)) if weights is None else np.asarray(weights, dtype=np.float64)
+    totals = np.asarray(np.bincount(inverse, weights=w, minlength=groups), dtype=np.float64)
+    means = np.empty((groups, values.shape[1]))
+    for k in range(values.shape[1]):
+        means[:, k] = np.bincount(inverse, weights=values[:, k] * w, minlength=groups) / totals
+    return means, totals
 
 
 def range_sigma(

@@ -73,6 +73,11 @@ class SegmentationParams:
     large_horizontal_fraction: float = 0.2  # of the biggest horizontal plane, to be floor/ceiling
     min_room_height_m: float = 1.0  # floor and ceiling are at least this far apart
     plumb_walls: bool = True
+    # A wall plane whose points were seen from both its sides (the cloud's view directions) is
+    # split into one plane per side when each side holds this share of its points.
+    split_by_view: bool = True
+    split_min_share: float = 0.2
+    split_min_sigma_m: float = 0.01  # only planes this noisy (robust σ of their points) are split
     seed: int = 0
 
 
@@ -423,6 +428,46 @@ def _refit_unambiguous(
             f.normal, f.offset = _fit_fragment(points, own, kind == PlaneKind.WALL and params.plumb_walls)
 
 
+def _split_by_view(
+    points: FloatArray,
+    view: FloatArray,
+    fragments: list[_Fragment],
+    kinds: list[PlaneKind],
+    params: SegmentationParams,
+) -> None:
+    """Split a wall plane holding both faces of a thin wall into one plane per face.
+
+    A partition 0.15 m thick seen from both rooms, its faces seen from 4–8 m with several
+    centimetres of range noise, can be extracted as one plane between its faces. Every point
+    knows the side its lidar stood on (``view``: towards the lidar); the points seen from each
+    side of the plane, when both sides hold at least ``split_min_share`` of them and
+    ``min_patch_points``, become two planes, refitted afterwards.
+    """
+    for i in range(len(fragments)):
+        f = fragments[i]
+        if kinds[i] != PlaneKind.WALL:
+            continue
+        distance = points[f.members] @ f.normal - f.offset
+        if 1.4826 * float(np.median(np.abs(distance - np.median(distance)))) < params.split_min_sigma_m:
+            continue  # a precise face: its other side, if seen, is a plane of its own already
+        side = view[f.members] @ f.normal > 0.0
+        front, back = f.members[side], f.members[~side]
+        smaller = min(len(front), len(back))
+        if smaller < max(params.min_patch_points, params.split_min_share * len(f.members)):
+            continue
+        fit_side = view[f.fit] @ f.normal > 0.0
+        for members, fit, j in ((front, f.fit[fit_side], i), (back, f.fit[~fit_side], -1)):
+            if len(fit) < 3:
+                fit = members
+            offset = float(points[fit].mean(axis=0) @ f.normal)
+            fragment = _Fragment(f.normal.copy(), offset, fit, members)
+            if j == i:
+                fragments[i] = fragment
+            else:
+                fragments.append(fragment)
+                kinds.append(PlaneKind.WALL)
+
+
 def segment_planes(
     points: FloatArray | Cloud,
     params: SegmentationParams | None = None,
@@ -441,8 +486,10 @@ def segment_planes(
     malformed input raises ``RoverscanError``.
     """
     params = params or SegmentationParams()
+    view = None
     if isinstance(points, Cloud):
         source = points.source if source is None else source
+        view = points.view
         points = points.points
     p = np.asarray(points, dtype=np.float64)
     if p.ndim != 2 or p.shape[1] != 3:
@@ -469,6 +516,8 @@ def segment_planes(
         f.normal = _orient(f.normal)
         f.offset = float(p[f.fit].mean(axis=0) @ f.normal)
     kinds, reason = _classify(p, fragments, params)
+    if view is not None and params.split_by_view:
+        _split_by_view(p, view, fragments, kinds, params)
 
     _refit_unambiguous(p, fragments, kinds, params)
     planes: list[Plane] = []
