@@ -8,7 +8,7 @@ import pytest
 
 from roverscan.slam import SlamConfig
 from roverscan.slam.backend import KeyframeGraph, turn_during_scan
-from roverscan.slam.loops import scan_normals, submap_normals
+from roverscan.slam.loops import LoopSearchSettings, Submap, scan_normals, submap_normals
 from roverscan.slam.se2 import compose
 
 
@@ -91,3 +91,20 @@ def test_a_rebuilt_map_draws_a_retraced_corridor_once_with_its_newest_keyframes(
     assert sum(1 for k in kept if 20 <= k < 40) < 20
     assert sum(1 for k in kept if k >= 40) >= 10  # another heading is another view
     assert len(KeyframeGraph(SlamConfig(map_keyframe_spacing_m=0.0)).map_keyframes()) == 0
+
+
+def test_a_return_without_close_neighbours_takes_its_normal_from_the_submap() -> None:
+    # A wall y = 2 seen densely, plus one lone far return on the wall x = 6 (beams 1° apart at 8 m).
+    wall = np.stack([np.linspace(-2.0, 2.0, 41), np.full(41, 2.0)], -1)
+    lone = np.array([[6.0, 1.0]])
+    scan = np.concatenate([wall, lone])
+    normals = scan_normals(scan)
+    assert np.all(np.isfinite(normals[:41]))
+    assert np.isnan(normals[41]).all()
+    # The submap holds another keyframe's dense view of the far wall: the lone return's normal
+    # comes from there, square to x = 6.
+    far_wall = np.stack([np.full(21, 6.0), np.linspace(0.0, 2.0, 21)], -1)
+    points = np.concatenate([scan, far_wall])
+    submap = Submap(points, LoopSearchSettings(), np.concatenate([normals, scan_normals(far_wall)]))
+    assert np.all(np.isfinite(submap.normals))
+    assert abs(submap.normals[41, 0]) > 0.99

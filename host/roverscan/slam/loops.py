@@ -257,9 +257,12 @@ def scan_normals(points: FloatArray, half_window: int = 3, max_gap_m: float = 0.
     if count < 3:
         return np.full((count, 2), np.nan)
     offsets = np.arange(-half_window, half_window + 1)
-    index = np.clip(np.arange(count)[:, None] + offsets[None, :], 0, count - 1)
+    unclipped = np.arange(count)[:, None] + offsets[None, :]
+    index = np.clip(unclipped, 0, count - 1)
     patch = points[index] - points[:, None, :]
-    near = (np.hypot(patch[..., 0], patch[..., 1]) <= max_gap_m).astype(np.float64)
+    # Past either end of the scan the window repeats the end return: those do not count.
+    inside = (unclipped >= 0) & (unclipped < count)
+    near = ((np.hypot(patch[..., 0], patch[..., 1]) <= max_gap_m) & inside).astype(np.float64)
     weight = near.sum(axis=1, keepdims=True)
     mean = np.einsum("nk,nkd->nd", near, patch) / weight
     centred = (patch - mean[:, None, :]) * near[..., None]
