@@ -58,6 +58,15 @@ def test_eq9_moves_points_and_eq10_accumulates() -> None:
     assert len(merged) == 4
 
 
+def test_eq9_turns_the_directions_towards_the_lidar_with_the_points() -> None:
+    points = np.array([[1.0, 0.0, 0.5], [0.0, 2.0, 1.0]])
+    view = np.array([[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0]])
+    cloud = Cloud(points, np.zeros(2, np.uint8), np.ones(2, np.int64), 0.0, 2, view)
+    moved = transform_cloud(cloud, np.array([10.0, -1.0, math.pi / 2]))
+    assert moved.view is not None
+    np.testing.assert_allclose(moved.view, [[0.0, -1.0, 0.0], [1.0, 0.0, 0.0]], atol=1e-12)
+
+
 def test_no_lidar_sighting_is_a_clear_error() -> None:
     from roverscan.errors import RoverscanError
 

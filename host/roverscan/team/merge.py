@@ -378,7 +378,14 @@ def rebuilt_cloud(rover: RoverMap, joint: JointGraph, placement: FloatArray) -> 
     nearest = _nearest_pose(rover.slam.poses[:, :2], cloud.points[:, :2])
     points = cloud.points.copy()
     points[:, :2] = transform_points_each(moved_frame[nearest], cloud.points[:, :2])
-    moved = Cloud(points, cloud.source, cloud.sample_counts, cloud.voxel_m, cloud.raw_samples)
+    view = None
+    if cloud.view is not None:
+        # The directions towards the lidar turn by each point's own correction, without translation.
+        turn = moved_frame[nearest].copy()
+        turn[:, :2] = 0.0
+        view = cloud.view.copy()
+        view[:, :2] = transform_points_each(turn, cloud.view[:, :2])
+    moved = Cloud(points, cloud.source, cloud.sample_counts, cloud.voxel_m, cloud.raw_samples, view)
     joint.rebuilt_clouds[rover.rover_id] = moved
     return moved
 

@@ -112,7 +112,11 @@ def transform_cloud(cloud: Cloud, pose: FloatArray) -> Cloud:
     c, s = math.cos(float(pose[2])), math.sin(float(pose[2]))
     rotation = np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
     points = cloud.points @ rotation.T + np.array([pose[0], pose[1], 0.0])
-    return Cloud(points, cloud.source.copy(), cloud.sample_counts.copy(), cloud.voxel_m, cloud.raw_samples)
+    # The directions towards the lidar turn with the points (the side each surface was seen from).
+    view = None if cloud.view is None else cloud.view @ rotation.T
+    return Cloud(
+        points, cloud.source.copy(), cloud.sample_counts.copy(), cloud.voxel_m, cloud.raw_samples, view
+    )
 
 
 def accumulate_maps(reference: Cloud, moved: Sequence[Cloud]) -> Cloud:
