@@ -197,23 +197,35 @@ def score_against_truth(report: dict[str, Any], survey: SurveyMap, truth: Ground
             )
 
 
+def _world_and_alignment(survey: SurveyMap, truth: GroundTruth) -> tuple[Any, Any, Any] | None:
+    """The simulated world and the rotation and translation from the survey frame to it (the ATE
+    alignment of the reference rover), or None where the session has no such truth."""
+    from roverscan.errors import RoverscanError
+    from roverscan.scoring import survey_to_world
+    from roverscan.sim.world import load_world
+
+    path = truth.paths.get(survey.reference)
+    if path is None:
+        return None
+    try:
+        world = load_world(truth.world)
+    except RoverscanError:
+        return None
+    reference = next(m for m in survey.rovers if m.rover_id == survey.reference)
+    rotation, translation = survey_to_world(reference.slam.stamps, reference.slam.poses, path)
+    return world, rotation, translation
+
+
 def match_true_spaces(
     report: dict[str, Any], survey: SurveyMap, truth: GroundTruth
 ) -> dict[str, tuple[str, dict[str, float]]]:
     """Measured spaces matched to the world's true spaces by where they lie (``spaces[].true_space``)."""
-    from roverscan.errors import RoverscanError
-    from roverscan.scoring import survey_to_world, true_space_dimensions
-    from roverscan.sim.world import load_world
+    from roverscan.scoring import true_space_dimensions
 
-    path = truth.paths.get(survey.reference)
-    if path is None or not report.get("spaces"):
+    aligned = _world_and_alignment(survey, truth) if report.get("spaces") else None
+    if aligned is None:
         return {}
-    try:
-        world = load_world(truth.world)
-    except RoverscanError:
-        return {}
-    reference = next(m for m in survey.rovers if m.rover_id == survey.reference)
-    rotation, translation = survey_to_world(reference.slam.stamps, reference.slam.poses, path)
+    world, rotation, translation = aligned
     centroids = {s["name"]: np.array(s["centroid_xy_m"]) for s in report["spaces"]}
     matches = true_space_dimensions(centroids, rotation, translation, world)
     for entry in report["spaces"]:
@@ -226,19 +238,12 @@ def match_true_opening_sizes(report: dict[str, Any], survey: SurveyMap, truth: G
     """Measured openings matched to the world's doors and windows by where they lie (nearest
     centre of the same kind within 0.5 m, after the ATE alignment): per opening name its true
     ``width``, ``height`` and the true centre ``at_xy`` (world frame)."""
-    from roverscan.errors import RoverscanError
-    from roverscan.scoring import match_true_openings, survey_to_world
-    from roverscan.sim.world import load_world
+    from roverscan.scoring import match_true_openings
 
-    path = truth.paths.get(survey.reference)
-    if path is None or not report.get("openings"):
+    aligned = _world_and_alignment(survey, truth) if report.get("openings") else None
+    if aligned is None:
         return {}
-    try:
-        world = load_world(truth.world)
-    except RoverscanError:
-        return {}
-    reference = next(m for m in survey.rovers if m.rover_id == survey.reference)
-    rotation, translation = survey_to_world(reference.slam.stamps, reference.slam.poses, path)
+    world, rotation, translation = aligned
     centres = {o["name"]: np.array(o["centre_xy_m"]) for o in report["openings"]}
     kinds = {o["name"]: o["kind"] for o in report["openings"]}
     matches = match_true_openings(centres, kinds, rotation, translation, world)
