@@ -341,6 +341,19 @@ class LocalPointMap:
         self._cell_first = np.concatenate([[0], np.cumsum(counts)]).astype(np.int64)
         self._cell_shape = (columns, rows)
 
+    def _cell_index(self) -> tuple[NDArray[np.int64], NDArray[np.int64], float, float, float, int, int]:
+        """The cell index of the kept returns as the compiled kernels take it: first entry of each
+        cell, returns in cell order, the grid's origin (x, y), cell size, columns and rows."""
+        return (
+            self._cell_first,
+            self._cell_order,
+            float(self._cell_origin[0]),
+            float(self._cell_origin[1]),
+            self.pair_distance_m,
+            self._cell_shape[0],
+            self._cell_shape[1],
+        )
+
     def refine_compiled(
         self,
         points: FloatArray,
@@ -358,13 +371,7 @@ class LocalPointMap:
             pose,
             self.points,
             self.normals,
-            self._cell_first,
-            self._cell_order,
-            float(self._cell_origin[0]),
-            float(self._cell_origin[1]),
-            self.pair_distance_m,
-            self._cell_shape[0],
-            self._cell_shape[1],
+            *self._cell_index(),
             inverse_variance,
             cauchy_c2,
             iterations,
@@ -385,13 +392,7 @@ class LocalPointMap:
                 float(pose[1]),
                 float(pose[2]),
                 self.points,
-                self._cell_first,
-                self._cell_order,
-                float(self._cell_origin[0]),
-                float(self._cell_origin[1]),
-                self.pair_distance_m,
-                self._cell_shape[0],
-                self._cell_shape[1],
+                *self._cell_index(),
                 self.pair_distance_m,
                 nearest,
             )
