@@ -32,11 +32,11 @@ from roverscan.slam.grid import OccupancyGrid
 from roverscan.slam.matcher import LocalPointMap
 from roverscan.slam.pipeline import (
     _MIN_POINTS_TO_MATCH,
-    OdometryScale,
     deskewed_returns,
     match_with_prior,
     new_local_point_map,
     new_map_levels,
+    new_odometry_scale,
     odometry_information,
     refine_and_remember,
     update_map,
@@ -67,7 +67,7 @@ class OnlineSlam:
         self._last_update_pose: FloatArray | None = None
         self._grid: OccupancyGrid | None = None
         self._local_map: LocalPointMap | None = None  # made at the first scan, for its scanner's reach
-        self._odometry_scale = OdometryScale(self.config.scale_calibration_prior_m)  # set at the first scan
+        self._odometry_scale = new_odometry_scale(self.config, None)  # set again at the first scan
         self.map_updates = 0
 
     # ----------------------------------------------------------------------------- inputs
@@ -105,8 +105,7 @@ class OnlineSlam:
         k = len(self._stamps)
         if k == 0:
             self._local_map = new_local_point_map(config, float(scan.range_max))
-            if self._local_map is not None:
-                self._odometry_scale = OdometryScale(config.scale_calibration_prior_refined_m)
+            self._odometry_scale = new_odometry_scale(config, self._local_map)
         track = self._odometry_track()
         odometry_pose = track.at(np.array([scan.stamp]))[0] if track is not None else None
 
@@ -143,10 +142,9 @@ class OnlineSlam:
             pose = refine_and_remember(
                 self._local_map, scan, scan_points, points, pose, config, raw_increment
             )
-        elif k == 0 and self._local_map is not None and len(points):
-            self._local_map.add(
-                pose, points, scan.ranges[scan_points.beam_order], config.refinement_max_range_m
-            )
+        elif k == 0 and len(points):
+            # The first scan seeds the local map.
+            pose = refine_and_remember(self._local_map, scan, scan_points, points, pose, config)
         if config.odometry_scale_calibration and raw_increment is not None:
             self._odometry_scale.observe(raw_increment, relative(self._poses[-1], pose), points, config)
         self._stamps.append(float(scan.stamp))

@@ -324,6 +324,14 @@ def new_local_point_map(config: SlamConfig, scanner_range_m: float) -> LocalPoin
     )
 
 
+def new_odometry_scale(config: SlamConfig, local_map: LocalPointMap | None) -> OdometryScale:
+    """The odometry's online length calibration, its prior lighter where the point-to-line
+    refinement runs (``local_map`` not None)."""
+    if local_map is None:
+        return OdometryScale(config.scale_calibration_prior_m)
+    return OdometryScale(config.scale_calibration_prior_refined_m)
+
+
 def refine_and_remember(
     local_map: LocalPointMap | None,
     scan: LaserScan,
@@ -397,9 +405,7 @@ def run_slam(
     scan_keyframe = np.zeros(count, dtype=np.intp)
     scan_offsets = np.zeros((count, 3))
     local_map = new_local_point_map(config, float(np.median([s.range_max for s in scans])))
-    odometry_scale = OdometryScale(
-        config.scale_calibration_prior_m if local_map is None else config.scale_calibration_prior_refined_m
-    )
+    odometry_scale = new_odometry_scale(config, local_map)
 
     for k, scan in enumerate(scans):
         # 1. Prediction: odometry increment (its length calibrated), or constant velocity.
@@ -433,8 +439,9 @@ def run_slam(
             pose = refine_and_remember(
                 local_map, scan, scan_points, points, result.pose, config, raw_increment
             )
-        elif k == 0 and local_map is not None and len(points):
-            local_map.add(pose, points, scan.ranges[scan_points.beam_order], config.refinement_max_range_m)
+        elif k == 0 and len(points):
+            # The first scan seeds the local map.
+            pose = refine_and_remember(local_map, scan, scan_points, points, pose, config)
         poses[k] = pose
         if config.odometry_scale_calibration and raw_increment is not None and k > 0:
             step = relative(poses[k - 1], pose)
