@@ -6,7 +6,8 @@ import math
 
 import numpy as np
 
-from roverscan.team.merge import NEAREST_POSE_CELL_M, _nearest_pose, transform_points_each
+from roverscan.slam.se2 import transform_points
+from roverscan.team.merge import NEAREST_POSE_CELL_M, _nearest_pose
 
 
 def test_each_point_gets_the_scan_pose_nearest_to_it() -> None:
@@ -24,5 +25,5 @@ def test_each_point_gets_the_scan_pose_nearest_to_it() -> None:
 def test_each_point_moves_by_its_own_pose() -> None:
     points = np.array([[1.0, 0.0], [1.0, 0.0]])
     poses = np.array([[0.0, 0.0, math.pi / 2], [2.0, 1.0, 0.0]])
-    moved = transform_points_each(poses, points)
+    moved = transform_points(poses, points)
     assert np.allclose(moved, [[0.0, 1.0], [3.0, 1.0]])

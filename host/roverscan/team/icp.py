@@ -113,14 +113,14 @@ def refine_transform_icp(
         return pcd.voxel_down_sample(voxel_m)
 
     a_near, b_near = cloud_a.points, cloud_b.points
+    inverse_start = np.linalg.inv(planar_matrix(start))
     if centre is not None and math.isfinite(radius_m):
         a_near = a_near[np.hypot(*(a_near[:, :2] - centre[:2]).T) <= radius_m]
-        centre_in_b = (np.linalg.inv(planar_matrix(start)) @ np.array([centre[0], centre[1], 0.0, 1.0]))[:2]
+        centre_in_b = (inverse_start @ np.array([centre[0], centre[1], 0.0, 1.0]))[:2]
         b_near = b_near[np.hypot(*(b_near[:, :2] - centre_in_b).T) <= radius_m]
     b_near = _placed(b_near, start)
     a_full = np.asarray(thinned(a_near).points)
     moved = np.asarray(thinned(b_near).points)
-    inverse_start = np.linalg.inv(planar_matrix(start))
     b_full = moved @ inverse_start[:3, :3].T + inverse_start[:3, 3]
     a_pts = a_full[overlap_mask(a_full, moved)]
     b_pts = b_full[overlap_mask(moved, a_full)]

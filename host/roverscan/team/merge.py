@@ -25,7 +25,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from roverscan.errors import RoverscanError
-from roverscan.slam.se2 import compose, inverse
+from roverscan.slam.se2 import compose, inverse, transform_points
 from roverscan.team.camera_tag import CameraTagDetector
 from roverscan.team.graph import MapRelation, TeamPlacement, place_rovers
 from roverscan.team.icp import IcpResult, refine_transform_icp
@@ -377,14 +377,14 @@ def rebuilt_cloud(rover: RoverMap, joint: JointGraph, placement: FloatArray) -> 
     moved_frame = compose(compose(corrected, inverse(placed)), placement)
     nearest = _nearest_pose(rover.slam.poses[:, :2], cloud.points[:, :2])
     points = cloud.points.copy()
-    points[:, :2] = transform_points_each(moved_frame[nearest], cloud.points[:, :2])
+    points[:, :2] = transform_points(moved_frame[nearest], cloud.points[:, :2])
     view = None
     if cloud.view is not None:
         # The directions towards the lidar turn by each point's own correction, without translation.
         turn = moved_frame[nearest].copy()
         turn[:, :2] = 0.0
         view = cloud.view.copy()
-        view[:, :2] = transform_points_each(turn, cloud.view[:, :2])
+        view[:, :2] = transform_points(turn, cloud.view[:, :2])
     moved = Cloud(points, cloud.source, cloud.sample_counts, cloud.voxel_m, cloud.raw_samples, view)
     joint.rebuilt_clouds[rover.rover_id] = moved
     return moved
@@ -401,17 +401,10 @@ def _nearest_pose(positions: FloatArray, points: FloatArray) -> NDArray[np.intp]
 
     cells = np.floor(points / NEAREST_POSE_CELL_M).astype(np.int64)
     cells -= cells.min(axis=0)
-    keys = cells[:, 0] * (int(cells[:, 1].max()) + 1) + cells[:, 1]
-    unique, inverse_index = np.unique(keys, return_inverse=True)
     width = int(cells[:, 1].max()) + 1
+    keys = cells[:, 0] * width + cells[:, 1]
+    unique, inverse_index = np.unique(keys, return_inverse=True)
     origin = np.floor(points.min(axis=0) / NEAREST_POSE_CELL_M) * NEAREST_POSE_CELL_M
     centres = origin + (np.column_stack([unique // width, unique % width]) + 0.5) * NEAREST_POSE_CELL_M
     _, nearest = cKDTree(positions).query(centres)
     return np.asarray(nearest, dtype=np.intp)[inverse_index]
-
-
-def transform_points_each(poses: FloatArray, points: FloatArray) -> FloatArray:
-    """Each planar point (N, 2) moved by its own pose (N, 3)."""
-    c, s = np.cos(poses[:, 2]), np.sin(poses[:, 2])
-    x, y = points[:, 0], points[:, 1]
-    return np.column_stack([c * x - s * y + poses[:, 0], s * x + c * y + poses[:, 1]])
