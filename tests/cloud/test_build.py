@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from roverscan.cloud.build import Cloud, PointSource, build_cloud, merge_clouds
-from roverscan.cloud.voxel import voxel_downsample
+from roverscan.cloud.voxel import voxel_downsample, voxel_downsample_with_values
 from roverscan.config.rover import RoverConfig
 from roverscan.errors import RoverscanError
 from roverscan.session.records import LaserScan, RoverStreams
@@ -94,6 +94,19 @@ def test_voxels_average_per_source_and_keep_sources_apart() -> None:
         for p, lab, c in zip(averaged, out_labels, counts, strict=True)
     }
     assert rows == {(0, 0.005): 2, (1, 0.005): 1, (0, 0.031): 1}
+
+
+def test_values_are_averaged_over_the_same_voxels_as_the_points() -> None:
+    points = np.array([[0.001, 0.0, 0.0], [0.009, 0.0, 0.0], [0.031, 0.0, 0.0]])
+    labels = np.zeros(3, dtype=np.uint8)
+    values = np.array([[1.0, 0.0], [0.0, 1.0], [2.0, 2.0]])
+    weights = np.array([3, 1, 1])
+    averaged, out_labels, counts, means = voxel_downsample_with_values(points, labels, 0.01, values, weights)
+    expected = voxel_downsample(points, labels, 0.01, weights=weights)
+    np.testing.assert_array_equal(averaged, expected[0])
+    np.testing.assert_array_equal(out_labels, expected[1])
+    np.testing.assert_array_equal(counts, expected[2])
+    np.testing.assert_allclose(means, [[0.75, 0.25], [2.0, 2.0]])
 
 
 def test_merge_weights_points_by_the_samples_behind_them() -> None:

@@ -26,7 +26,12 @@ from roverscan.cloud.transforms import (
     lidar_to_base,
     vertical_points_in_horizontal_frame,
 )
-from roverscan.cloud.voxel import best_measurements, range_sigma, voxel_downsample, voxel_means
+from roverscan.cloud.voxel import (
+    best_measurements,
+    range_sigma,
+    voxel_downsample,
+    voxel_downsample_with_values,
+)
 from roverscan.config.rover import LidarSpec, RoverConfig
 from roverscan.errors import RoverscanError
 from roverscan.progress import ProgressCallback
@@ -236,8 +241,7 @@ def build_cloud(
     if progress:
         progress(label, 0.75)
     if voxel_m > 0:
-        pts, src, counts = voxel_downsample(in_map, source, voxel_m)
-        view = voxel_means(in_map, source, voxel_m, towards)
+        pts, src, counts, view = voxel_downsample_with_values(in_map, source, voxel_m, towards)
         cloud = Cloud(pts, src, counts, voxel_m, raw_samples, view)
     else:
         cloud = Cloud(in_map, source, np.ones(len(in_map), np.int64), 0.0, raw_samples, towards)
@@ -262,7 +266,10 @@ def merge_clouds(clouds: Sequence[Cloud], voxel_m: float | None = None) -> Cloud
     view = None if any(v is None for v in views) else np.concatenate([v for v in views if v is not None])
     if voxel <= 0 or len(points) == 0:
         return Cloud(points, source, counts, 0.0, raw, view)
-    merged, src, merged_counts = voxel_downsample(points, source, voxel, weights=counts)
     if view is not None:
-        view = voxel_means(points, source, voxel, view, weights=counts)
+        merged, src, merged_counts, view = voxel_downsample_with_values(
+            points, source, voxel, view, weights=counts
+        )
+    else:
+        merged, src, merged_counts = voxel_downsample(points, source, voxel, weights=counts)
     return Cloud(merged, src, merged_counts, voxel, raw, view)

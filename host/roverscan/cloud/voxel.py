@@ -60,21 +60,30 @@ def voxel_downsample(
     return averaged, (unique_keys % 256).astype(np.uint8), np.rint(totals).astype(np.int64)
 
 
-def voxel_means(
+def voxel_downsample_with_values(
     points: FloatArray,
     labels: NDArray[np.uint8],
     voxel_m: float,
     values: FloatArray,
     weights: NDArray[np.int64] | None = None,
-) -> FloatArray:
-    """Weighted means (M, k) of per-point ``values`` (N, k) over the voxels of ``voxel_downsample``
-    (same voxels, same order)."""
-    if len(points) == 0:
-        return np.empty((0, np.shape(values)[1]))
-    unique_keys, inverse = _voxel_groups(
-        np.asarray(points, dtype=np.float64), np.asarray(labels, np.uint8), voxel_m
-    )
-    return _group_means(np.asarray(values, dtype=np.float64), inverse, len(unique_keys), weights)[0]
+) -> tuple[FloatArray, NDArray[np.uint8], NDArray[np.int64], FloatArray]:
+    """:func:`voxel_downsample`, and the weighted means (M, k) of per-point ``values`` (N, k) over
+    the same voxels in the same order, from one grouping of the points."""
+    if not voxel_m > 0:
+        raise RoverscanError(f"voxel size must be positive, not {voxel_m} m")
+    p = np.asarray(points, dtype=np.float64)
+    v = np.asarray(values, dtype=np.float64)
+    if len(p) == 0:
+        return (
+            np.empty((0, 3)),
+            np.empty(0, dtype=np.uint8),
+            np.empty(0, dtype=np.int64),
+            np.empty((0, v.shape[1])),
+        )
+    unique_keys, inverse = _voxel_groups(p, np.asarray(labels, dtype=np.uint8), voxel_m)
+    means, totals = _group_means(np.hstack([p, v]), inverse, len(unique_keys), weights)
+    counts = np.rint(totals).astype(np.int64)
+    return means[:, :3], (unique_keys % 256).astype(np.uint8), counts, means[:, 3:]
 
 
 def _group_means(
