@@ -167,14 +167,18 @@ class LogOddsGrid:
         c_hi, r_hi = np.ceil((upper - self.origin) / res).astype(int) + 2
         window = self.log_odds[r_lo:r_hi, c_lo:c_hi]
         mask = np.zeros(window.shape, dtype=np.uint8)
-        outline = np.round((free_endpoints - self.origin) / res * (1 << _POLY_SHIFT)).astype(np.int32)
-        outline -= np.array([c_lo, r_lo], dtype=np.int32) << _POLY_SHIFT
-        # The polygon is in cell-corner coordinates; cv2 treats integer coordinates as pixel
-        # centres, so shift by half a cell.
-        outline -= 1 << (_POLY_SHIFT - 1)
-        cv2.fillPoly(mask, [outline.reshape(-1, 1, 2)], 1, lineType=cv2.LINE_8, shift=_POLY_SHIFT)
-        cells = np.floor((endpoints - self.origin) / res).astype(np.intp)
         if kernels.AVAILABLE:
+            polygon, cells = kernels.fan_cells(
+                free_endpoints,
+                endpoints,
+                float(self.origin[0]),
+                float(self.origin[1]),
+                res,
+                int(c_lo),
+                int(r_lo),
+                _POLY_SHIFT,
+            )
+            cv2.fillPoly(mask, [polygon], 1, lineType=cv2.LINE_8, shift=_POLY_SHIFT)
             kernels.update_cells(
                 self.log_odds,
                 self.probability,
@@ -187,6 +191,13 @@ class LogOddsGrid:
                 self.log_odds_limit,
             )
             return
+        outline = np.round((free_endpoints - self.origin) / res * (1 << _POLY_SHIFT)).astype(np.int32)
+        outline -= np.array([c_lo, r_lo], dtype=np.int32) << _POLY_SHIFT
+        # The polygon is in cell-corner coordinates; cv2 treats integer coordinates as pixel
+        # centres, so shift by half a cell.
+        outline -= 1 << (_POLY_SHIFT - 1)
+        cv2.fillPoly(mask, [outline.reshape(-1, 1, 2)], 1, lineType=cv2.LINE_8, shift=_POLY_SHIFT)
+        cells = np.floor((endpoints - self.origin) / res).astype(np.intp)
         free = mask.view(bool)
         occupied_rows, occupied_cols = np.divmod(
             np.unique(cells[:, 1] * self.log_odds.shape[1] + cells[:, 0]), self.log_odds.shape[1]

@@ -178,7 +178,11 @@ def _update_cells(
 ) -> None:
     """Hector's map update of one scan: every cell hit by a return gets ``log_odds_occupied`` once,
     every other cell of the rasterised free fan (``fan`` = 1, its window at row0, col0) gets
-    ``log_odds_free``; clamped to ±limit, the probability kept in step."""
+    ``log_odds_free``; clamped to ±limit, the probability kept in step.
+
+    A free cell's probability follows from its old one without an exponential: with p = 1/(1+e^−l),
+    p' = 1/(1+e^−(l+l_free)) = p / (p + (1 − p)·e^−l_free) (the exponentials were ~⅓ of the
+    update's time); a clamped cell takes the probability of −limit."""
     for k in range(hit_cells.shape[0]):
         r = hit_cells[k, 1]
         c = hit_cells[k, 0]
@@ -188,12 +192,88 @@ def _update_cells(
         value = min(log_odds[r, c] + log_odds_occupied, limit)
         log_odds[r, c] = value
         probability[r, c] = 1.0 / (1.0 + math.exp(-value))
+    shrink = math.exp(-log_odds_free)
+    floor_probability = 1.0 / (1.0 + math.exp(limit))
     for i in range(fan.shape[0]):
+        fan_row = fan[i]
+        log_odds_row = log_odds[row0 + i]
+        probability_row = probability[row0 + i]
         for j in range(fan.shape[1]):
-            if fan[i, j] == 1:
-                value = max(log_odds[row0 + i, col0 + j] + log_odds_free, -limit)
-                log_odds[row0 + i, col0 + j] = value
-                probability[row0 + i, col0 + j] = 1.0 / (1.0 + math.exp(-value))
+            if fan_row[j] == 1:
+                value = log_odds_row[col0 + j] + log_odds_free
+                if value <= -limit:
+                    log_odds_row[col0 + j] = -limit
+                    probability_row[col0 + j] = floor_probability
+                else:
+                    log_odds_row[col0 + j] = value
+                    p = probability_row[col0 + j]
+                    probability_row[col0 + j] = p / (p + (1.0 - p) * shrink)
+
+
+def _fan_outline(
+    sensor_x: float,
+    sensor_y: float,
+    endpoints: FloatArray,
+    beam_order: NDArray[np.intp],
+    sample_count: int,
+    clearance_m: float,
+) -> FloatArray:
+    """pipeline.fan_outline in one compiled loop: the closed free-space polygon (sample_count + 1,
+    2) from the sensor, every return pulled back until it is ``clearance_m`` off its surface across
+    the surface (its tangent from the neighbouring returns), at most half its range."""
+    count = endpoints.shape[0]
+    outline = np.empty((sample_count + 1, 2))
+    for i in range(sample_count + 1):
+        outline[i, 0] = sensor_x
+        outline[i, 1] = sensor_y
+    for i in range(count):
+        ox = endpoints[i, 0] - sensor_x
+        oy = endpoints[i, 1] - sensor_y
+        length = max(math.hypot(ox, oy), 1e-9)
+        bx = ox / length
+        by = oy / length
+        sin_incidence = 1.0
+        if count >= 3:
+            a = max(i - 1, 0) if i < count - 1 else count - 2
+            b = min(i + 1, count - 1) if i > 0 else 1
+            tx = endpoints[b, 0] - endpoints[a, 0]
+            ty = endpoints[b, 1] - endpoints[a, 1]
+            norm = max(math.hypot(tx, ty), 1e-9)
+            sin_incidence = abs(bx * ty - by * tx) / norm
+        pull_back = min(clearance_m / max(sin_incidence, 0.1), 0.5 * length)
+        outline[beam_order[i] + 1, 0] = endpoints[i, 0] - bx * pull_back
+        outline[beam_order[i] + 1, 1] = endpoints[i, 1] - by * pull_back
+    return outline
+
+
+def _fan_cells(
+    outline: FloatArray,
+    endpoints: FloatArray,
+    origin_x: float,
+    origin_y: float,
+    resolution: float,
+    col0: int,
+    row0: int,
+    shift: int,
+) -> tuple[NDArray[np.int32], NDArray[np.intp]]:
+    """The fan outline as cv2.fillPoly's fixed-point vertices (``shift`` fractional bits) in the
+    window whose corner cell is (row0, col0), moved by half a cell (cv2 puts integer coordinates
+    at pixel centres), and the cells (column, row) of the returns."""
+    scale = float(1 << shift)
+    polygon = np.empty((outline.shape[0], 1, 2), dtype=np.int32)
+    half = 1 << (shift - 1)
+    for i in range(outline.shape[0]):
+        polygon[i, 0, 0] = np.int32(np.round((outline[i, 0] - origin_x) / resolution * scale)) - (
+            (col0 << shift) + half
+        )
+        polygon[i, 0, 1] = np.int32(np.round((outline[i, 1] - origin_y) / resolution * scale)) - (
+            (row0 << shift) + half
+        )
+    cells = np.empty((endpoints.shape[0], 2), dtype=np.intp)
+    for k in range(endpoints.shape[0]):
+        cells[k, 0] = math.floor((endpoints[k, 0] - origin_x) / resolution)
+        cells[k, 1] = math.floor((endpoints[k, 1] - origin_y) / resolution)
+    return polygon, cells
 
 
 def _nearest_in_cells(
@@ -391,11 +471,15 @@ if AVAILABLE:
     _wrap = njit(cache=True, nogil=True)(_wrap)
     _gauss_newton_level = njit(cache=True, nogil=True)(_gauss_newton_level)
     _update_cells = njit(cache=True, nogil=True)(_update_cells)
+    _fan_outline = njit(cache=True, nogil=True)(_fan_outline)
+    _fan_cells = njit(cache=True, nogil=True)(_fan_cells)
     _nearest_in_cells = njit(cache=True, nogil=True)(_nearest_in_cells)
     _point_to_line_normal_equations = njit(cache=True, nogil=True)(_point_to_line_normal_equations)
     _refine_point_to_line = njit(cache=True, nogil=True)(_refine_point_to_line)
 hessian_kernel = _hessian
 update_cells = _update_cells
+fan_outline = _fan_outline
+fan_cells = _fan_cells
 gauss_newton_level = _gauss_newton_level
 nearest_in_cells = _nearest_in_cells
 point_to_line_normal_equations = _point_to_line_normal_equations

@@ -19,6 +19,7 @@ from numpy.typing import ArrayLike, NDArray
 from roverscan.config.rover import Mount
 from roverscan.errors import RoverscanError
 from roverscan.session.records import LaserScan, Odometry
+from roverscan.slam import kernels
 from roverscan.slam.backend import KeyframeGraph, LoopClosure, turn_during_scan
 from roverscan.slam.config import SlamConfig
 from roverscan.slam.deskew import (
@@ -160,6 +161,10 @@ def fan_outline(
     run inside the wall's cells and erase them — which would carve false structure along a
     corridor's walls.
     """
+    if kernels.AVAILABLE:
+        return kernels.fan_outline(
+            float(sensor_xy[0]), float(sensor_xy[1]), endpoints, beam_order, sample_count, clearance_m
+        )
     outline = np.repeat(sensor_xy[None, :], sample_count + 1, axis=0)
     offset = endpoints - sensor_xy
     length = np.maximum(np.hypot(offset[:, 0], offset[:, 1]), 1e-9)
