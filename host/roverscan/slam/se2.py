@@ -6,6 +6,8 @@ Every function broadcasts over leading dimensions so a whole trajectory moves in
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
@@ -18,10 +20,22 @@ def wrap_angle(angle: ArrayLike) -> FloatArray:
     return (a + np.pi) % (2.0 * np.pi) - np.pi
 
 
+def _wrap_scalar(angle: float) -> float:
+    """One angle wrapped into [-π, π) (as :func:`wrap_angle`)."""
+    return (angle + math.pi) % (2.0 * math.pi) - math.pi
+
+
 def compose(a: ArrayLike, b: ArrayLike) -> FloatArray:
     """a ⊕ b for poses (..., 3)."""
     a = np.asarray(a, dtype=np.float64)
     b = np.asarray(b, dtype=np.float64)
+    if a.shape == (3,) and b.shape == (3,):
+        # One pose each (the front end's per-scan increments): scalar arithmetic, ~10× faster
+        # than the broadcasting expressions.
+        ax, ay, ayaw = a.tolist()
+        bx, by, byaw = b.tolist()
+        cos, sin = math.cos(ayaw), math.sin(ayaw)
+        return np.array([ax + cos * bx - sin * by, ay + sin * bx + cos * by, _wrap_scalar(ayaw + byaw)])
     c, s = np.cos(a[..., 2]), np.sin(a[..., 2])
     x = a[..., 0] + c * b[..., 0] - s * b[..., 1]
     y = a[..., 1] + s * b[..., 0] + c * b[..., 1]
@@ -31,6 +45,10 @@ def compose(a: ArrayLike, b: ArrayLike) -> FloatArray:
 def inverse(a: ArrayLike) -> FloatArray:
     """⊖a, so that a ⊕ ⊖a is the identity."""
     a = np.asarray(a, dtype=np.float64)
+    if a.shape == (3,):
+        x, y, yaw = a.tolist()
+        cos, sin = math.cos(yaw), math.sin(yaw)
+        return np.array([-cos * x - sin * y, sin * x - cos * y, _wrap_scalar(-yaw)])
     c, s = np.cos(a[..., 2]), np.sin(a[..., 2])
     x = -c * a[..., 0] - s * a[..., 1]
     y = s * a[..., 0] - c * a[..., 1]
