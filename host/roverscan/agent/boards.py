@@ -18,6 +18,7 @@ from typing import Any
 
 import serial
 
+from roverscan.background import BackgroundLoop
 from roverscan.errors import RoverscanError
 from roverscan.firmware.link import RoverlinkPort, describe_heartbeat
 from roverscan.protocol import PROTOCOL_VERSION, roverlink
@@ -72,8 +73,7 @@ class BoardLink:
         self.counters = BoardCounters()
         self._link: RoverlinkPort | None = None
         self._write_lock = threading.Lock()
-        self._stop = threading.Event()
-        self._thread: threading.Thread | None = None
+        self._loop = BackgroundLoop(self._run)
 
     @property
     def up(self) -> bool:
@@ -82,15 +82,12 @@ class BoardLink:
 
     def start(self) -> BoardLink:
         """Starts the polling thread (it connects, and reconnects, by itself)."""
-        self._thread = threading.Thread(target=self._run, name=f"board {self.name}", daemon=True)
-        self._thread.start()
+        self._loop.start(f"board {self.name}")
         return self
 
     def stop(self) -> None:
         """Ends the thread and closes the port."""
-        self._stop.set()
-        if self._thread is not None:
-            self._thread.join(timeout=2)
+        self._loop.stop()
         self._close()
         self.counters.state = "stopped"
 
@@ -108,7 +105,7 @@ class BoardLink:
                 return False
 
     def _run(self) -> None:
-        while not self._stop.is_set():
+        while not self._loop.stopping.is_set():
             try:
                 self._open()
                 self._poll_until_lost()
@@ -118,7 +115,7 @@ class BoardLink:
                 self.counters.serial_errors += 1
             self.counters.state = "lost" if self.counters.connects else "connecting"
             self._close()
-            self._stop.wait(self.retry_s)
+            self._loop.stopping.wait(self.retry_s)
 
     def _open(self) -> None:
         link = RoverlinkPort(self.port)
@@ -144,7 +141,7 @@ class BoardLink:
         # (FRAME_WAIT_S), then take what is waiting: the thread wakes once per frame burst, not on a
         # polling period nor per byte.
         link.serial.timeout = READ_WAIT_S
-        while not self._stop.is_set():
+        while not self._loop.stopping.is_set():
             data = link.serial.read(1)
             if data:
                 time.sleep(FRAME_WAIT_S)

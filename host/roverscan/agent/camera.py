@@ -13,13 +13,13 @@ compressed at ``jpeg_quality`` (counted in ``reencoded``).
 
 from __future__ import annotations
 
-import threading
 import time
 from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
 
+from roverscan.background import BackgroundLoop
 from roverscan.config.rover import CameraConfig
 from roverscan.session.records import CameraInfo, CompressedImage
 
@@ -86,20 +86,16 @@ class CameraReader:
         self.on_frame = on_frame
         self.on_event = on_event
         self.counters = CameraCounters()
-        self._stop = threading.Event()
-        self._thread: threading.Thread | None = None
+        self._loop = BackgroundLoop(self._run, join_timeout_s=3)
 
     def start(self) -> CameraReader:
         """Starts the grab thread."""
-        self._thread = threading.Thread(target=self._run, name="camera", daemon=True)
-        self._thread.start()
+        self._loop.start("camera")
         return self
 
     def stop(self) -> None:
         """Ends the grab thread."""
-        self._stop.set()
-        if self._thread is not None:
-            self._thread.join(timeout=3)
+        self._loop.stop()
         self.counters.state = "stopped"
 
     def _open(self) -> object | None:
@@ -146,16 +142,16 @@ class CameraReader:
 
     def _run(self) -> None:
         period = 1.0 / self.camera.fps
-        while not self._stop.is_set():
+        while not self._loop.stopping.is_set():
             capture = self._open()
             if capture is None:
                 self.counters.state = "absent"
-                self._stop.wait(1.0)
+                self._loop.stopping.wait(1.0)
                 continue
             self.counters.connects += 1
             self.counters.state = "streaming"
             next_frame = time.monotonic()
-            while not self._stop.is_set():
+            while not self._loop.stopping.is_set():
                 ok, frame = capture.read()  # type: ignore[attr-defined]
                 if not ok:
                     self.counters.failed_reads += 1
@@ -174,4 +170,4 @@ class CameraReader:
                 self.on_frame(CompressedImage(stamp=stamp, data=data))
             capture.release()  # type: ignore[attr-defined]
             self.counters.state = "lost"
-            self._stop.wait(0.5)
+            self._loop.stopping.wait(0.5)

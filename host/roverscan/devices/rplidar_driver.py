@@ -18,7 +18,6 @@ the driver reads the node stream itself:
 from __future__ import annotations
 
 import contextlib
-import threading
 import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
@@ -27,6 +26,7 @@ import numpy as np
 import rplidar
 import serial
 
+from roverscan.background import BackgroundLoop
 from roverscan.config.rover import LidarSpec
 from roverscan.devices import rplidar_protocol as p
 from roverscan.devices.rplidar_samples import NativeScanSamples, revolution_to_laser_scan
@@ -137,26 +137,22 @@ class RplidarDriver:
         self.retry_s = retry_s
         self.gap_s = gap_s
         self.counters = LidarCounters()
-        self._stop = threading.Event()
-        self._thread: threading.Thread | None = None
+        self._loop = BackgroundLoop(self._run, join_timeout_s=3)
         self._lidar: rplidar.RPLidar | None = None
 
     def start(self) -> RplidarDriver:
         """Starts the reading thread (it connects, and reconnects, by itself)."""
-        self._thread = threading.Thread(target=self._run, name=f"lidar {self.name}", daemon=True)
-        self._thread.start()
+        self._loop.start(f"lidar {self.name}")
         return self
 
     def stop(self) -> None:
         """Stops scanning and the motor, closes the port, ends the thread."""
-        self._stop.set()
-        if self._thread is not None:
-            self._thread.join(timeout=3)
+        self._loop.stop()
         self.counters.state = "stopped"
 
     def _run(self) -> None:
         broken = False
-        while not self._stop.is_set():
+        while not self._loop.stopping.is_set():
             try:
                 self._connect()
                 broken = self._read_scans(broken)
@@ -167,7 +163,7 @@ class RplidarDriver:
                 self.counters.state = "lost" if self.counters.connects else "connecting"
             finally:
                 self._close()
-            self._stop.wait(self.retry_s)
+            self._loop.stopping.wait(self.retry_s)
 
     def _connect(self) -> None:
         lidar = rplidar.RPLidar(self.port, baudrate=self.spec.baud, timeout=0.2)
@@ -205,7 +201,7 @@ class RplidarDriver:
         pending: list[NativeScanSamples] = []
         last_byte = self.clock()
         garbage_before, resyncs_before = self.counters.garbage_bytes, self.counters.resyncs
-        while not self._stop.is_set():
+        while not self._loop.stopping.is_set():
             data = port.read(max(port.in_waiting, p.NODE_BYTES))
             now = self.clock()
             if not data:
@@ -252,7 +248,7 @@ class RplidarDriver:
         if lidar is None:
             return
         with contextlib.suppress(Exception):
-            if self.counters.state == "scanning" and self._stop.is_set():
+            if self.counters.state == "scanning" and self._loop.stopping.is_set():
                 lidar.stop()
                 lidar.stop_motor()
         with contextlib.suppress(Exception):

@@ -29,6 +29,7 @@ from pathlib import Path
 
 import numpy as np
 
+from roverscan.background import BackgroundLoop
 from roverscan.devices import rplidar_protocol as p
 from roverscan.devices.rplidar_samples import NativeScanSamples
 from roverscan.errors import RoverscanError
@@ -64,8 +65,7 @@ class RplidarEmulator:
         self.pwm = 660
         self.dtr_asserted = False
         self.scanning: str | None = None
-        self._thread: threading.Thread | None = None
-        self._stop = threading.Event()
+        self._loop = BackgroundLoop(self._run)
         self._master = -1
         self._slave = -1
         self._inbox = bytearray()
@@ -78,7 +78,7 @@ class RplidarEmulator:
 
     def start(self) -> RplidarEmulator:
         """Creates the pty, points ``link`` at it and starts answering (the device is powered up)."""
-        if self._thread is not None:
+        if self._loop.started:
             raise RoverscanError(f"the emulated lidar at {self.link} is already running")
         self._master, self._slave = os.openpty()
         tty.setraw(self._slave)
@@ -96,19 +96,12 @@ class RplidarEmulator:
         self._inbox.clear()
         self._outbox.clear()
         self.counters.plugs += 1
-        self._stop.clear()
-        self._thread = threading.Thread(
-            target=self._run, name=f"rplidar-emulator {self.link.name}", daemon=True
-        )
-        self._thread.start()
+        self._loop.start(f"rplidar-emulator {self.link.name}")
         return self
 
     def unplug(self) -> None:
         """Stops answering, closes the pty and removes ``link``: the client sees the device vanish."""
-        self._stop.set()
-        if self._thread is not None:
-            self._thread.join(timeout=2)
-            self._thread = None
+        self._loop.stop()
         self._close_fds()
         with contextlib.suppress(FileNotFoundError):
             self.link.unlink()
@@ -145,7 +138,7 @@ class RplidarEmulator:
     # ------------------------------------------------------------------ the device
 
     def _run(self) -> None:
-        while not self._stop.is_set():
+        while not self._loop.stopping.is_set():
             try:
                 ready, _, _ = select.select([self._master], [], [], PACE_S)
                 if ready:

@@ -18,6 +18,7 @@ from pathlib import Path
 import numpy as np
 from numpy.typing import NDArray
 
+from roverscan.background import BackgroundLoop
 from roverscan.config.rover import DriveConfig
 from roverscan.kinematics import body_velocity
 
@@ -37,37 +38,33 @@ class DrivenPose:
         self._poses = [start, start]
         self._speeds = (0.0, 0.0)
         self._sim_t: float | None = None
-        self._stop = threading.Event()
-        self._thread: threading.Thread | None = None
+        self._loop = BackgroundLoop(self._run)
 
     def start(self) -> DrivenPose:
         """Starts following the trace file (it may not exist yet)."""
-        self._thread = threading.Thread(target=self._run, name=f"pose {self.trace.name}", daemon=True)
-        self._thread.start()
+        self._loop.start(f"pose {self.trace.name}")
         return self
 
     def stop(self) -> None:
         """Stops following the trace."""
-        self._stop.set()
-        if self._thread is not None:
-            self._thread.join(timeout=2)
+        self._loop.stop()
 
     def restart(self, trace: Path) -> None:
         """Follows a new trace (the board was restarted), keeping the pose."""
         self.stop()
-        self.trace, self._stop, self._sim_t = trace, threading.Event(), None
+        self.trace, self._sim_t = trace, None
         self.start()
 
     def _run(self) -> None:
         while not self.trace.exists():
-            if self._stop.wait(0.02):
+            if self._loop.stopping.wait(0.02):
                 return
         with self.trace.open("r", encoding="utf-8") as f:
-            while not self._stop.is_set():
+            while not self._loop.stopping.is_set():
                 line = f.readline()
                 if not line:
                     self._advance(None)
-                    self._stop.wait(0.01)
+                    self._loop.stopping.wait(0.01)
                     continue
                 if '"left_mps"' not in line:
                     continue

@@ -10,7 +10,6 @@ from __future__ import annotations
 
 import contextlib
 import os
-import threading
 import time
 import tty
 from collections.abc import Callable
@@ -18,6 +17,7 @@ from pathlib import Path
 
 import numpy as np
 
+from roverscan.background import BackgroundLoop
 from roverscan.protocol import PROTOCOL_VERSION, roverlink
 from roverscan.sim.uwb import UwbChannel
 
@@ -45,8 +45,7 @@ class EmulatedNano:
         self.rate_hz = rate_hz
         self.channel = channel or UwbChannel()
         self.ranges_sent = 0
-        self._stop = threading.Event()
-        self._thread: threading.Thread | None = None
+        self._loop = BackgroundLoop(self._run)
 
     def start(self) -> EmulatedNano:
         """Creates the pty at ``link`` and starts sending."""
@@ -57,15 +56,12 @@ class EmulatedNano:
             self.link.unlink()
         self.link.symlink_to(os.ttyname(self._slave))
         self.mav = roverlink.MAVLink(None, srcSystem=2, srcComponent=1)
-        self._thread = threading.Thread(target=self._run, name=f"nano {self.link.name}", daemon=True)
-        self._thread.start()
+        self._loop.start(f"nano {self.link.name}")
         return self
 
     def stop(self) -> None:
         """Stops sending and removes the link."""
-        self._stop.set()
-        if self._thread is not None:
-            self._thread.join(timeout=2)
+        self._loop.stop()
         for fd in (self._master, self._slave):
             with contextlib.suppress(OSError):
                 os.close(fd)
@@ -83,7 +79,7 @@ class EmulatedNano:
         sequence = dict.fromkeys(self.peers, 0)
         next_heartbeat = started
         ch = self.channel
-        while not self._stop.wait(1.0 / self.rate_hz):
+        while not self._loop.stopping.wait(1.0 / self.rate_hz):
             now = time.monotonic()
             uptime_ms = int((now - started) * 1000)
             if now >= next_heartbeat:

@@ -19,9 +19,9 @@ import glob
 import os
 import select
 import struct
-import threading
 from pathlib import Path
 
+from roverscan.background import BackgroundLoop
 from roverscan.errors import RoverscanError
 from roverscan.station.teleop import Teleop
 
@@ -56,13 +56,12 @@ class GamepadReader:
             raise RoverscanError(f"{self.device}: cannot open the gamepad: {exc.strerror or exc}") from None
         self._axes: dict[int, float] = {}
         self._buffer = b""
-        self._stop = threading.Event()
         self.events = 0
-        self._thread = threading.Thread(target=self._run, name="gamepad", daemon=True)
+        self._loop = BackgroundLoop(self._run, join_timeout_s=1)
 
     def start(self) -> GamepadReader:
         """Start reading."""
-        self._thread.start()
+        self._loop.start("gamepad")
         return self
 
     def handle_event(self, value: int, kind: int, number: int) -> None:
@@ -77,7 +76,7 @@ class GamepadReader:
             self.teleop.handle_key(BUTTON_KEYS[number])
 
     def _run(self) -> None:
-        while not self._stop.is_set() and not self.teleop.quit.is_set():
+        while not self._loop.stopping.is_set() and not self.teleop.quit.is_set():
             ready, _, _ = select.select([self._fd], [], [], 0.1)
             if not ready:
                 continue
@@ -89,7 +88,7 @@ class GamepadReader:
                 self.teleop.handle_key(" ")  # unplugged: stop the rover rather than keep its last speed
                 return
             if not chunk:  # nothing there (a FIFO with no writer yet reads as empty)
-                self._stop.wait(0.05)
+                self._loop.stopping.wait(0.05)
                 continue
             self._buffer += chunk
             while len(self._buffer) >= JS_EVENT.size:
@@ -99,7 +98,5 @@ class GamepadReader:
 
     def stop(self) -> None:
         """Stop reading and close the device."""
-        self._stop.set()
-        if self._thread.is_alive():
-            self._thread.join(1)
+        self._loop.stop()
         os.close(self._fd)
