@@ -7,6 +7,7 @@ import time
 from pathlib import Path
 
 import numpy as np
+import zenoh
 
 from roverscan.config.team import default_team
 from roverscan.session.records import (
@@ -26,6 +27,19 @@ def free_port() -> int:
     with socket.socket() as s:
         s.bind(("127.0.0.1", 0))
         return int(s.getsockname()[1])
+
+
+def wait_for_subscriber(session: zenoh.Session, key: str, timeout_s: float = 20.0) -> None:
+    """Waits until a subscriber somewhere matches ``key`` as seen from ``session`` (the route is up)."""
+    publisher = session.declare_publisher(key)
+    try:
+        deadline = time.monotonic() + timeout_s
+        while not publisher.matching_status.matching:
+            if time.monotonic() > deadline:
+                raise AssertionError(f"no subscriber for {key} after {timeout_s:.0f} s")
+            time.sleep(0.02)
+    finally:
+        publisher.undeclare()
 
 
 def _scan(rng: np.random.Generator, stamp: float, samples: int = 360) -> LaserScan:

@@ -8,12 +8,13 @@ import subprocess
 import sys
 import threading
 import time
+from collections.abc import Callable
 from pathlib import Path
 
 import pytest
 import zenoh
 from mcap.reader import make_reader
-from station_samples import free_port, write_sample_session
+from station_samples import free_port, wait_for_subscriber, write_sample_session
 
 from roverscan.config.team import default_team
 from roverscan.errors import RoverscanError
@@ -22,6 +23,12 @@ from roverscan.station.recorder import LiveRecorder, header_stamp_ns
 from roverscan.station.replay import replay_session
 from roverscan.transport import codecs
 from roverscan.transport.session import open_session, peer_settings
+
+
+def _wait_until(condition: Callable[[], bool], timeout_s: float = 20.0) -> None:
+    deadline = time.monotonic() + timeout_s
+    while not condition() and time.monotonic() < deadline:
+        time.sleep(0.02)
 
 
 def _raw(path: Path) -> list[tuple[str, int, bytes]]:
@@ -42,13 +49,13 @@ def test_records_every_message_byte_for_byte(source_session: Path, tmp_path: Pat
     station = open_session(peer_settings(listen=[f"tcp/127.0.0.1:{port}"]))
     rovers = open_session(peer_settings(connect=[f"tcp/127.0.0.1:{port}"]))
     try:
-        time.sleep(0.3)
         out = tmp_path / "recorded"
         recorder = LiveRecorder(station, out, default_team(2), rover_ids=["r1", "r2"], flush_interval_s=0.2)
+        wait_for_subscriber(rovers, "roverscan/r1/odom")
         runner = threading.Thread(target=recorder.run)
         runner.start()
         sent = replay_session(rovers, source_session, speed=6.0)
-        time.sleep(0.5)
+        _wait_until(lambda: recorder.status.messages >= sent)
         recorder.stop()
         runner.join(10)
     finally:
@@ -108,7 +115,7 @@ def test_sigkill_loses_at_most_the_last_second(source_session: Path, tmp_path: P
         deadline = time.monotonic() + 20
         while not list(rovers.info.peers_zid()) and time.monotonic() < deadline:
             time.sleep(0.05)
-        time.sleep(0.5)  # the recorder's subscription reaches us
+        wait_for_subscriber(rovers, "roverscan/r1/odom")  # the recorder's subscription reaches us
         player = threading.Thread(
             target=replay_session,
             args=(rovers, source_session),
@@ -145,14 +152,14 @@ def test_a_sample_delivered_twice_is_written_once(tmp_path: Path) -> None:
     session_dir = write_sample_session(tmp_path / "src", ["r1"], seconds=1.0)
     odometry = SessionReader(session_dir).streams("r1").odometry
     try:
-        time.sleep(0.3)
         out = tmp_path / "recorded"
         recorder = LiveRecorder(station, out, default_team(1), flush_interval_s=0.2)
+        wait_for_subscriber(rover, "roverscan/r1/odom")
         runner = threading.Thread(target=recorder.run)
         runner.start()
         for reading in [*odometry[:5], odometry[4], odometry[2], *odometry[5:10]]:  # a repeat, a late one
             rover.put("roverscan/r1/odom", codecs.encode_odometry(reading, "r1"))
-        time.sleep(0.5)
+        _wait_until(lambda: recorder.status.messages + sum(recorder.status.skipped.values()) >= 12)
         recorder.stop()
         runner.join(10)
     finally:
