@@ -6,7 +6,7 @@ import math
 
 import numpy as np
 import pytest
-from conftest import room
+from sim_worlds import room
 
 from roverscan.sim.geometry import (
     CEILING_SURFACE,

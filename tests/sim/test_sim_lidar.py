@@ -6,7 +6,7 @@ import math
 
 import numpy as np
 import pytest
-from conftest import room, standing
+from sim_worlds import room, standing
 
 from roverscan.config.rover import LidarSpec, RoverConfig
 from roverscan.devices.rplidar_samples import (

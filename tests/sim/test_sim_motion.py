@@ -6,7 +6,7 @@ import math
 
 import numpy as np
 import pytest
-from conftest import standing
+from sim_worlds import standing
 
 from roverscan.config.rover import DriveConfig
 from roverscan.kinematics import body_velocity, integrate_wheel_ticks, wheel_speeds

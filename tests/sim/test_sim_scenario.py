@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from conftest import room
+from sim_worlds import room
 
 from roverscan.config.rover import RoverConfig
 from roverscan.errors import RoverscanError

@@ -7,7 +7,7 @@ import math
 import cv2
 import numpy as np
 import pytest
-from conftest import room, standing
+from sim_worlds import room, standing
 
 from roverscan.config.rover import RoverConfig, TagConfig
 from roverscan.frames import mount_transform, transform_points
