@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import socket
+import threading
 import time
 from pathlib import Path
 
@@ -27,6 +28,23 @@ def free_port() -> int:
     with socket.socket() as s:
         s.bind(("127.0.0.1", 0))
         return int(s.getsockname()[1])
+
+
+class KeysSeen:
+    """A subscriber callback keeping the key of every sample it receives (thread-safe)."""
+
+    def __init__(self) -> None:
+        self.keys: list[str] = []
+        self.lock = threading.Lock()
+
+    def __call__(self, sample: zenoh.Sample) -> None:
+        with self.lock:
+            self.keys.append(str(sample.key_expr))
+
+    def count(self, key: str) -> int:
+        """How many samples on ``key`` arrived so far."""
+        with self.lock:
+            return self.keys.count(key)
 
 
 def wait_for_subscriber(session: zenoh.Session, key: str, timeout_s: float = 20.0) -> None:

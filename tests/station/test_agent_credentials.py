@@ -19,7 +19,7 @@ from pathlib import Path
 import pytest
 import tomli_w
 import zenoh
-from station_samples import free_port
+from station_samples import KeysSeen, free_port
 
 from roverscan.config.team import default_team
 from roverscan.errors import RoverscanError
@@ -36,22 +36,6 @@ pytestmark = pytest.mark.skipif(
     not (BUILD_DIR / "roversim").exists() and shutil.which("avr-gcc") is None,
     reason="needs the simavr harness (make -C firmware sim)",
 )
-
-
-class Seen:
-    """Keys of the samples a subscriber received."""
-
-    def __init__(self) -> None:
-        self.keys: list[str] = []
-        self.lock = threading.Lock()
-
-    def __call__(self, sample: zenoh.Sample) -> None:
-        with self.lock:
-            self.keys.append(str(sample.key_expr))
-
-    def count(self, key: str) -> int:
-        with self.lock:
-            return self.keys.count(key)
 
 
 def _pwm_lines(trace: Path, since: float, clock) -> list[tuple[int, int]]:  # type: ignore[no-untyped-def]
@@ -107,7 +91,7 @@ def test_agent_on_credentials_obeys_only_the_station(tmp_path: Path) -> None:
         sessions.append(station)
         teleop = Teleop(station, ["r1"])
         threading.Thread(target=teleop.run_sender, daemon=True).start()
-        station_seen = Seen()
+        station_seen = KeysSeen()
         station.declare_subscriber("roverscan/r1/**", station_seen)
 
         # Strangers: no client certificate; the session opens but no link comes up, and saying so is
@@ -122,13 +106,13 @@ def test_agent_on_credentials_obeys_only_the_station(tmp_path: Path) -> None:
             secure.open_member_session(stranger_config, wait_s=1.0)
         stranger = zenoh.open(secure.zenoh_config_of(stranger_config))
         sessions.append(stranger)
-        stranger_seen = Seen()
+        stranger_seen = KeysSeen()
         stranger.declare_subscriber("roverscan/**", stranger_seen)
         other_rover = secure.open_member_session(
             secure.load_member_config(key_dir / "rovers/r2", connect=[endpoint])
         )
         sessions.append(other_rover)
-        other_seen = Seen()
+        other_seen = KeysSeen()
         # Members may subscribe to the streams by name (the rover's access list names them), not to r1/**.
         other_rover.declare_subscriber("roverscan/r1/odom", other_seen)
 

@@ -3,43 +3,26 @@
 from __future__ import annotations
 
 import json
-import socket
-import threading
 import time
 from pathlib import Path
 
 import pytest
 import zenoh
+from station_samples import KeysSeen, free_port
 
 from roverscan.errors import RoverscanError
 from roverscan.station import keys, secure
 
 
-def _free_port() -> int:
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return int(s.getsockname()[1])
-
-
 @pytest.fixture(scope="module")
 def team(tmp_path_factory: pytest.TempPathFactory) -> tuple[Path, int]:
     directory = tmp_path_factory.mktemp("keys") / "team"
-    port = _free_port()
+    port = free_port()
     keys.init_keys(directory)
     keys.add_member(directory, "rover", "r1", ["rover1.local"], [f"tls/127.0.0.1:{port}"], [])
     keys.add_member(directory, "rover", "r2", [], [], [])
     keys.add_member(directory, "station", "laptop", ["192.168.1.20"], [], [])
     return directory, port
-
-
-class Counter:
-    def __init__(self) -> None:
-        self.keys: list[str] = []
-        self.lock = threading.Lock()
-
-    def __call__(self, sample: zenoh.Sample) -> None:
-        with self.lock:
-            self.keys.append(str(sample.key_expr))
 
 
 def _wait_for(predicate, timeout: float = 3.0) -> bool:  # type: ignore[no-untyped-def]
@@ -75,22 +58,30 @@ def test_key_directory_layout_and_refusals(team: tuple[Path, int]) -> None:
         keys.add_member(directory / "nowhere", "station", "x", [], [], [])
 
 
+def _rover_listening_with_station_and_peer(
+    rover: zenoh.Session, directory: Path, endpoint: list[str], sessions: list[zenoh.Session]
+) -> tuple[KeysSeen, zenoh.Publisher, zenoh.Session, zenoh.Session]:
+    """r1 subscribed to its commands and publishing odometry; the station and r2 connected to it."""
+    commands = KeysSeen()
+    rover.declare_subscriber("roverscan/r1/cmd/**", commands)
+    odom = rover.declare_publisher("roverscan/r1/odom")
+    station, other_rover = (
+        secure.open_member_session(secure.load_member_config(directory / member, connect=endpoint))
+        for member in ("stations/laptop", "rovers/r2")
+    )
+    sessions += [station, other_rover]
+    return commands, odom, station, other_rover
+
+
 def test_only_stations_drive_and_strangers_are_shut_out(team: tuple[Path, int], tmp_path: Path) -> None:
     directory, port = team
     endpoint = [f"tls/127.0.0.1:{port}"]
     rover = secure.open_member_session(secure.load_member_config(directory / "rovers/r1"))
     sessions = [rover]
     try:
-        commands = Counter()
-        rover.declare_subscriber("roverscan/r1/cmd/**", commands)
-        odom = rover.declare_publisher("roverscan/r1/odom")
-        station = secure.open_member_session(
-            secure.load_member_config(directory / "stations/laptop", connect=endpoint)
+        commands, odom, station, other_rover = _rover_listening_with_station_and_peer(
+            rover, directory, endpoint, sessions
         )
-        other_rover = secure.open_member_session(
-            secure.load_member_config(directory / "rovers/r2", connect=endpoint)
-        )
-        sessions += [station, other_rover]
         # A stranger: TLS with the right CA file but no client certificate of its own.
         stranger_config = {
             "mode": "peer",
@@ -111,7 +102,7 @@ def test_only_stations_drive_and_strangers_are_shut_out(team: tuple[Path, int], 
                 secure.load_member_config(foreign / "stations/laptop", connect=endpoint), wait_s=1.0
             )
 
-        station_seen, rover_seen, stranger_seen = Counter(), Counter(), Counter()
+        station_seen, rover_seen, stranger_seen = KeysSeen(), KeysSeen(), KeysSeen()
         station.declare_subscriber("roverscan/r1/**", station_seen)
         other_rover.declare_subscriber("roverscan/r1/odom", rover_seen)
         stranger.declare_subscriber("roverscan/**", stranger_seen)
@@ -144,7 +135,7 @@ def test_bad_credentials_file_is_one_line(tmp_path: Path) -> None:
 
 def test_password_team_only_stations_drive_and_strangers_are_shut_out(tmp_path: Path) -> None:
     directory = tmp_path / "team"
-    port = _free_port()
+    port = free_port()
     endpoint = [f"tcp/127.0.0.1:{port}"]
     keys.init_keys(directory, auth="password")
     assert keys.team_auth(directory) == "password" and keys.default_rover_listen(directory) == [
@@ -166,16 +157,9 @@ def test_password_team_only_stations_drive_and_strangers_are_shut_out(tmp_path: 
     rover = secure.open_member_session(secure.load_member_config(directory / "rovers/r1"))
     sessions = [rover]
     try:
-        commands = Counter()
-        rover.declare_subscriber("roverscan/r1/cmd/**", commands)
-        odom = rover.declare_publisher("roverscan/r1/odom")
-        station = secure.open_member_session(
-            secure.load_member_config(directory / "stations/laptop", connect=endpoint)
+        commands, odom, station, other_rover = _rover_listening_with_station_and_peer(
+            rover, directory, endpoint, sessions
         )
-        other_rover = secure.open_member_session(
-            secure.load_member_config(directory / "rovers/r2", connect=endpoint)
-        )
-        sessions += [station, other_rover]
         strangers = []
         for usrpwd in ({}, {"user": "station-laptop", "password": "a guess"}):
             config: dict[str, object] = {
@@ -190,8 +174,8 @@ def test_password_team_only_stations_drive_and_strangers_are_shut_out(tmp_path: 
             strangers.append(zenoh.open(secure.zenoh_config_of(config)))
         sessions += strangers
 
-        station_seen, rover_seen = Counter(), Counter()
-        stranger_seen = [Counter() for _ in strangers]
+        station_seen, rover_seen = KeysSeen(), KeysSeen()
+        stranger_seen = [KeysSeen() for _ in strangers]
         station.declare_subscriber("roverscan/r1/odom", station_seen)
         other_rover.declare_subscriber("roverscan/r1/odom", rover_seen)
         for stranger, seen in zip(strangers, stranger_seen, strict=True):
