@@ -465,6 +465,128 @@ def _refine_point_to_line(
     return pairs
 
 
+def _loop_icp(
+    scan: FloatArray,
+    pose: FloatArray,
+    map_points: FloatArray,
+    map_normals: FloatArray,
+    cell_first: NDArray[np.int64],
+    cell_order: NDArray[np.int64],
+    origin_x: float,
+    origin_y: float,
+    cell_size: float,
+    columns: int,
+    rows: int,
+    stage_distances: FloatArray,
+    stage_iterations: int,
+    convergence: float,
+    inlier_distance: float,
+    hessian: FloatArray,
+) -> tuple[float, float]:
+    """loops.Submap.refine in one compiled call: point-to-line ICP (Censi 2008) from ``pose``
+    (updated in place), re-pairing every return with its nearest submap point each iteration
+    (``_nearest_in_cells``, cells of side ``cell_size`` ≥ every stage distance). One stage per
+    entry of ``stage_distances`` (the pairing limit), each of at most ``stage_iterations``
+    steps, ending early once a step is below ``convergence``. The last iteration's Hessian JᵀJ
+    goes into ``hessian``. Returns the share of returns within ``inlier_distance`` of the submap
+    at the final pose and their rms distance (0 and inf when a stage had fewer than 10 pairs)."""
+    count = scan.shape[0]
+    nearest = np.empty(count, dtype=np.int64)
+    for stage in range(stage_distances.shape[0]):
+        limit = stage_distances[stage]
+        for _ in range(stage_iterations):
+            _nearest_in_cells(
+                scan,
+                pose[0],
+                pose[1],
+                pose[2],
+                map_points,
+                cell_first,
+                cell_order,
+                origin_x,
+                origin_y,
+                cell_size,
+                columns,
+                rows,
+                limit,
+                nearest,
+            )
+            c = math.cos(pose[2])
+            s = math.sin(pose[2])
+            for a in range(3):
+                for b in range(3):
+                    hessian[a, b] = 0.0
+            g0 = 0.0
+            g1 = 0.0
+            g2 = 0.0
+            pairs = 0
+            for i in range(count):
+                j = nearest[i]
+                if j < 0:
+                    continue
+                pairs += 1
+                arm_x = c * scan[i, 0] - s * scan[i, 1]  # the return about the pose's position
+                arm_y = s * scan[i, 0] + c * scan[i, 1]
+                nx = map_normals[j, 0]
+                ny = map_normals[j, 1]
+                dx = pose[0] + arm_x - map_points[j, 0]
+                dy = pose[1] + arm_y - map_points[j, 1]
+                residual = nx * dx + ny * dy
+                j2 = ny * arm_x - nx * arm_y
+                hessian[0, 0] += nx * nx
+                hessian[0, 1] += nx * ny
+                hessian[0, 2] += nx * j2
+                hessian[1, 1] += ny * ny
+                hessian[1, 2] += ny * j2
+                hessian[2, 2] += j2 * j2
+                g0 += nx * residual
+                g1 += ny * residual
+                g2 += j2 * residual
+            if pairs < 10:
+                return 0.0, math.inf
+            hessian[1, 0] = hessian[0, 1]
+            hessian[2, 0] = hessian[0, 2]
+            hessian[2, 1] = hessian[1, 2]
+            damped = hessian + np.eye(3) * 1e-6
+            step = np.linalg.solve(damped, -np.array([g0, g1, g2]))
+            pose[0] += step[0]
+            pose[1] += step[1]
+            pose[2] = _wrap(pose[2] + step[2])
+            if max(abs(step[0]), abs(step[1]), abs(step[2])) < convergence:
+                break
+    _nearest_in_cells(
+        scan,
+        pose[0],
+        pose[1],
+        pose[2],
+        map_points,
+        cell_first,
+        cell_order,
+        origin_x,
+        origin_y,
+        cell_size,
+        columns,
+        rows,
+        inlier_distance,
+        nearest,
+    )
+    c = math.cos(pose[2])
+    s = math.sin(pose[2])
+    inliers = 0
+    squared = 0.0
+    for i in range(count):
+        j = nearest[i]
+        if j < 0:
+            continue
+        dx = pose[0] + c * scan[i, 0] - s * scan[i, 1] - map_points[j, 0]
+        dy = pose[1] + s * scan[i, 0] + c * scan[i, 1] - map_points[j, 1]
+        inliers += 1
+        squared += dx * dx + dy * dy
+    if inliers == 0:
+        return 0.0, math.inf
+    return inliers / count, math.sqrt(squared / inliers)
+
+
 if AVAILABLE:
     # Compiled in dependency order: the level loop calls the compiled Hessian and wrap.
     _hessian = njit(cache=True, nogil=True)(_hessian)
@@ -476,6 +598,7 @@ if AVAILABLE:
     _nearest_in_cells = njit(cache=True, nogil=True)(_nearest_in_cells)
     _point_to_line_normal_equations = njit(cache=True, nogil=True)(_point_to_line_normal_equations)
     _refine_point_to_line = njit(cache=True, nogil=True)(_refine_point_to_line)
+    _loop_icp = njit(cache=True, nogil=True)(_loop_icp)
 hessian_kernel = _hessian
 update_cells = _update_cells
 fan_outline = _fan_outline
@@ -484,3 +607,4 @@ gauss_newton_level = _gauss_newton_level
 nearest_in_cells = _nearest_in_cells
 point_to_line_normal_equations = _point_to_line_normal_equations
 refine_point_to_line = _refine_point_to_line
+loop_icp = _loop_icp

@@ -27,9 +27,15 @@ import numpy as np
 from numpy.typing import NDArray
 from scipy.spatial import cKDTree
 
+from roverscan.slam import kernels
 from roverscan.slam.se2 import relative, transform_points, wrap_angle
 
 FloatArray = NDArray[np.float64]
+
+# The ICP's pairing limit in its two stages (m): wide from the correlative peak, then tight.
+_ICP_STAGE_DISTANCES_M = (0.15, 0.05)
+# A return this close to the submap after the ICP is an inlier (m).
+_INLIER_DISTANCE_M = 0.05
 
 
 @dataclass(frozen=True)
@@ -88,8 +94,8 @@ class Submap:
         occupied[cells[:, 1], cells[:, 0]] = 0
         distance = cv2.distanceTransform(occupied, cv2.DIST_L2, 5) * res
         self.field = np.exp(-0.5 * (distance / settings.field_sigma_m) ** 2).astype(np.float32)
-        self.points = points
-        self.tree = cKDTree(points)
+        self.points = np.ascontiguousarray(points, dtype=np.float64)
+        self._tree: cKDTree | None = None
         if normals is None:
             normals = _normals(points, self.tree)
         else:
@@ -99,7 +105,16 @@ class Submap:
             if len(missing):
                 normals = normals.copy()
                 normals[missing] = _normals(points, self.tree, at=missing)
-        self.normals = normals
+        self.normals = np.ascontiguousarray(normals, dtype=np.float64)
+        # The compiled ICP pairs returns through square cells as wide as its widest pairing limit.
+        self._cells = _cell_index(self.points, _ICP_STAGE_DISTANCES_M[0]) if kernels.AVAILABLE else None
+
+    @property
+    def tree(self) -> cKDTree:
+        """A k-d tree of the submap's points (built on first use)."""
+        if self._tree is None:
+            self._tree = cKDTree(self.points)
+        return self._tree
 
     def correlative_search(
         self, scan: FloatArray, guess: FloatArray, window: tuple[float, float] | None = None
@@ -156,13 +171,27 @@ class Submap:
         s = self.settings
         pose = pose.copy()
         hessian = np.zeros((3, 3))
+        stage_iterations = max(s.icp_iterations // 2, 1)
+        if self._cells is not None:
+            share, rms = kernels.loop_icp(
+                np.ascontiguousarray(scan, dtype=np.float64),
+                pose,
+                self.points,
+                self.normals,
+                *self._cells,
+                np.array(_ICP_STAGE_DISTANCES_M),
+                stage_iterations,
+                s.icp_convergence,
+                _INLIER_DISTANCE_M,
+                hessian,
+            )
+            return pose, hessian, share, rms
         # Two stages of at most half the iterations each: wide correspondences (0.15 m) from the
         # correlative peak, then tight ones (0.05 m); each stage ends once a step is below
         # icp_convergence, far below the 0.1 m / 2° grid of the search it starts from.
-        stage_iterations = max(s.icp_iterations // 2, 1)
         stage, stage_iteration = 0, 0
         while stage < 2:
-            max_distance = 0.15 if stage == 0 else 0.05
+            max_distance = _ICP_STAGE_DISTANCES_M[stage]
             stage_iteration += 1
             moved = transform_points(pose, scan)
             distance, index = self.tree.query(moved, distance_upper_bound=max_distance)
@@ -183,7 +212,7 @@ class Submap:
             if np.abs(step).max() < s.icp_convergence or stage_iteration >= stage_iterations:
                 stage, stage_iteration = stage + 1, 0
         moved = transform_points(pose, scan)
-        distance, _ = self.tree.query(moved, distance_upper_bound=0.05)
+        distance, _ = self.tree.query(moved, distance_upper_bound=_INLIER_DISTANCE_M)
         ok = np.isfinite(distance)
         share = float(ok.mean())
         rms = float(np.sqrt(np.mean(distance[ok] ** 2))) if ok.any() else float("inf")
@@ -289,3 +318,19 @@ def _normals(
     # perpendicular to it.
     direction = 0.5 * np.arctan2(2.0 * sxy, sxx - syy)
     return np.stack([-np.sin(direction), np.cos(direction)], axis=-1)
+
+
+def _cell_index(
+    points: FloatArray, cell_size: float
+) -> tuple[NDArray[np.int64], NDArray[np.int64], float, float, float, int, int]:
+    """Points bucketed in square cells of side ``cell_size`` as the compiled nearest-point search
+    takes them (kernels.nearest_in_cells): first entry of each cell, point indices in cell order,
+    the cells' origin (x, y), cell size, columns and rows."""
+    origin = points.min(axis=0) - cell_size
+    cells = np.floor((points - origin) / cell_size).astype(np.int64)
+    columns = int(cells[:, 0].max()) + 2
+    rows = int(cells[:, 1].max()) + 2
+    flat = cells[:, 1] * columns + cells[:, 0]
+    order = np.argsort(flat, kind="stable").astype(np.int64)
+    first = np.concatenate([[0], np.cumsum(np.bincount(flat, minlength=columns * rows))]).astype(np.int64)
+    return first, order, float(origin[0]), float(origin[1]), float(cell_size), columns, rows
