@@ -9,7 +9,10 @@ import numpy as np
 
 from roverscan.slam.config import SlamConfig
 from roverscan.team.joint_graph import (
+    MATCH_CORRELATION_M,
     TRAJECTORY_SIGMA_SCALE,
+    MatchEdge,
+    _independent_shares,
     _motion_information,
     _sighting_information,
     well_constrained,
@@ -69,3 +72,17 @@ def test_a_sliding_match_keeps_only_its_strong_direction_and_heading() -> None:
     # A well-constrained match is left as it is.
     info[:2, :2] = np.diag([20000.0, 10000.0])
     assert np.array_equal(well_constrained(info), info)
+
+
+def test_matches_close_along_the_travel_share_one_matchs_information() -> None:
+    def edge(travel_m: float) -> MatchEdge:
+        return MatchEdge(0, 1, np.zeros(3), np.eye(3), travel_m)
+
+    close = [edge(0.1 * k) for k in range(5)]  # five matches within half a metre of each other
+    far = edge(10.0 + 3.0 * MATCH_CORRELATION_M)  # one on a stretch of its own
+    shares = _independent_shares([*close, far])
+    assert np.allclose(shares[:5], 0.2)  # together they weigh what one match does
+    assert shares[5] == 1.0
+    # Spread evenly over a long shared stretch, each keeps a share that grows with the spacing.
+    spread = _independent_shares([edge(k * 0.6 * MATCH_CORRELATION_M) for k in range(10)])
+    assert np.all(spread[1:-1] == 1.0 / 3.0) and spread[0] == spread[-1] == 0.5

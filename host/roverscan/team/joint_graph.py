@@ -88,6 +88,9 @@ GRID_MATCH_ENABLED = True
 # A match whose weakest position direction holds less than this share of its strongest one's
 # information keeps only the strong direction and the heading (``well_constrained``).
 MATCH_DEGENERACY_RATIO = 0.15
+# Inter-rover matches taken within this much of B's travel (m) of each other share one match's
+# information (``_independent_shares``); 0 counts every match as independent.
+MATCH_CORRELATION_M = 3.0
 # Observation instants closer than this to an existing node share it.
 NODE_MERGE_S = 1e-3
 
@@ -375,18 +378,13 @@ def optimise_team(
     ids = [m.rover_id for m in placed]
     for x, a_id in enumerate(ids):
         for b_id in ids[x + 1 :]:
-            found = _scan_match_edges(graph, chains[a_id], chains[b_id], poses, settings)
-            kinds += ["scan_match"] * found
-            scan_matches[f"{a_id}-{b_id}"] = found
-
-    if GRID_MATCH_ENABLED:
-        for x, a_id in enumerate(ids):
-            for b_id in ids[x + 1 :]:
-                found = _grid_match_edges(
-                    graph, by_id[a_id], chains[a_id], chains[b_id], placements[a_id], poses
-                )
-                kinds += ["scan_match"] * found
-                scan_matches[f"{a_id}-{b_id}"] += found
+            edges = _scan_match_edges(chains[a_id], chains[b_id], poses, settings)
+            if GRID_MATCH_ENABLED:
+                edges += _grid_match_edges(by_id[a_id], chains[a_id], chains[b_id], placements[a_id], poses)
+            for edge, share in zip(edges, _independent_shares(edges), strict=True):
+                graph.add_edge(edge.i, edge.j, edge.z, edge.information * share, robust=True)
+            kinds += ["scan_match"] * len(edges)
+            scan_matches[f"{a_id}-{b_id}"] = len(edges)
 
     optimised, report = graph.optimize_with_report(max_iterations=30)
     for kind in kinds:
@@ -427,16 +425,51 @@ def well_constrained(information: FloatArray) -> FloatArray:
     return projection @ information @ projection
 
 
+@dataclass(frozen=True)
+class MatchEdge:
+    """A verified inter-rover match: B's node ``j`` seen from A's node ``i`` at ``z``, with its
+    information, and how far (m) B had travelled along its keyframes when it was taken."""
+
+    i: int
+    j: int
+    z: FloatArray
+    information: FloatArray
+    travel_m: float
+
+
+def _keyframe_travel(b: RoverChain, poses: FloatArray) -> FloatArray:
+    """Distance (m) B has travelled at each of its keyframes (along its placed keyframe poses)."""
+    positions = poses[b.keyframe_nodes][:, :2]
+    steps = np.hypot(*np.diff(positions, axis=0).T) if len(positions) > 1 else np.zeros(0)
+    return np.concatenate([[0.0], np.cumsum(steps)])
+
+
+def _independent_shares(edges: Sequence[MatchEdge]) -> FloatArray:
+    """Per match, the share of its information it keeps: 1 / (the pair's matches taken within
+    ``MATCH_CORRELATION_M`` of its travel, itself included). Matches a few keyframes apart see the
+    same walls of A's map from nearly the same place through nearly the same stretch of both
+    rovers' SLAM, so their errors are one error, not independent ones (new-building, seed 7: five
+    matches within 2.5 m of B's travel all placed B's map 0.2–0.6° off the same way, each with a
+    heading σ of 0.25–0.3°; counted as five they outweighed the meeting's 0.29° and turned B's
+    whole map by 0.4°). Matches along a long shared stretch keep their weight."""
+    if not edges or MATCH_CORRELATION_M <= 0:
+        return np.ones(len(edges))
+    travel = np.array([e.travel_m for e in edges])
+    together = np.abs(travel[:, None] - travel[None, :]) <= MATCH_CORRELATION_M
+    return 1.0 / together.sum(axis=1)
+
+
 def _scan_match_edges(
-    graph: PoseGraph, a: RoverChain, b: RoverChain, poses: FloatArray, settings: LoopSearchSettings
-) -> int:
+    a: RoverChain, b: RoverChain, poses: FloatArray, settings: LoopSearchSettings
+) -> list[MatchEdge]:
     """Match every ``SCAN_MATCH_STRIDE``-th keyframe of B against a submap of A's nearest
-    keyframes; each verified match becomes a robust edge. Returns how many were added."""
+    keyframes; each verified match becomes an edge (added to the graph by the caller)."""
     if len(a.keyframes) == 0 or len(b.keyframes) == 0:
-        return 0
+        return []
     a_poses = poses[a.keyframe_nodes]
+    travel = _keyframe_travel(b, poses)
     submaps: dict[int, Submap] = {}
-    added = 0
+    edges: list[MatchEdge] = []
     for k in range(0, len(b.keyframes), SCAN_MATCH_STRIDE):
         b_pose = poses[b.keyframe_nodes[k]]
         distance = np.hypot(a_poses[:, 0] - b_pose[0], a_poses[:, 1] - b_pose[1])
@@ -455,33 +488,29 @@ def _scan_match_edges(
         match = match_loop(submap, b.keyframes[k].points, relative(a_poses[centre], b_pose))
         if match is None:
             continue
-        graph.add_edge(
-            int(a.keyframe_nodes[centre]),
-            int(b.keyframe_nodes[k]),
-            match.z,
-            well_constrained(match.information),
-            robust=True,
+        edges.append(
+            MatchEdge(
+                int(a.keyframe_nodes[centre]),
+                int(b.keyframe_nodes[k]),
+                match.z,
+                well_constrained(match.information),
+                float(travel[k]),
+            )
         )
-        added += 1
-    return added
+    return edges
 
 
 def _grid_match_edges(
-    graph: PoseGraph,
-    a_map: RoverMap,
-    a: RoverChain,
-    b: RoverChain,
-    a_placement: FloatArray,
-    poses: FloatArray,
-) -> int:
+    a_map: RoverMap, a: RoverChain, b: RoverChain, a_placement: FloatArray, poses: FloatArray
+) -> list[MatchEdge]:
     """Match every ``SCAN_MATCH_STRIDE``-th keyframe of B against A's occupancy grid (its occupied
-    cells, in A's map frame = A's first node) within a tight window; each verified match becomes a
-    robust edge from A's first node (tried: from A's keyframe nearest to B, which let B's matches
-    bend A — new-building ×3 reference walls 3.0 → 4.5 cm). Returns how many were added."""
+    cells, in A's map frame = A's first node) within a tight window; each verified match becomes an
+    edge from A's first node (tried: from A's keyframe nearest to B, which let B's matches bend A —
+    new-building ×3 reference walls 3.0 → 4.5 cm)."""
     grid = a_map.slam.grid
     rows, cols = np.nonzero(grid.probabilities > 0.65)
     if len(rows) < 50:
-        return 0
+        return []
     cells = np.column_stack(
         [grid.origin[0] + (cols + 0.5) * grid.resolution, grid.origin[1] + (rows + 0.5) * grid.resolution]
     )
@@ -493,7 +522,8 @@ def _grid_match_edges(
     submap = Submap(cells, settings)
     frame = np.asarray(a_placement, dtype=np.float64)  # A's map frame in the survey frame
     first = int(a.nodes[0])  # the edge is written from A's first node, wherever it sits
-    added = 0
+    travel = _keyframe_travel(b, poses)
+    edges: list[MatchEdge] = []
     for k in range(0, len(b.keyframes), SCAN_MATCH_STRIDE):
         guess = relative(frame, poses[b.keyframe_nodes[k]])
         if len(b.keyframes[k].points) < 20:
@@ -502,9 +532,9 @@ def _grid_match_edges(
         if match is None:
             continue
         z = compose(relative(poses[first], frame), match.z)
-        graph.add_edge(first, int(b.keyframe_nodes[k]), z, well_constrained(match.information), robust=True)
-        added += 1
-    return added
+        information = well_constrained(match.information)
+        edges.append(MatchEdge(first, int(b.keyframe_nodes[k]), z, information, float(travel[k])))
+    return edges
 
 
 def _corrected_pose_at(
