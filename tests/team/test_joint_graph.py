@@ -15,6 +15,7 @@ from roverscan.team.joint_graph import (
     _independent_shares,
     _motion_information,
     _sighting_information,
+    position_only,
     well_constrained,
 )
 
@@ -86,3 +87,11 @@ def test_matches_close_along_the_travel_share_one_matchs_information() -> None:
     # Spread evenly over a long shared stretch, each keeps a share that grows with the spacing.
     spread = _independent_shares([edge(k * 0.6 * MATCH_CORRELATION_M) for k in range(10)])
     assert np.all(spread[1:-1] == 1.0 / 3.0) and spread[0] == spread[-1] == 0.5
+
+
+def test_position_only_keeps_the_marginal_position_information() -> None:
+    covariance = np.array([[0.01, 0.002, 0.003], [0.002, 0.02, -0.001], [0.003, -0.001, 0.004]])
+    info = position_only(np.linalg.inv(covariance))
+    assert np.allclose(info[2], 0.0) and np.allclose(info[:, 2], 0.0)
+    # What is left is the inverse of the position's marginal covariance.
+    assert np.allclose(info[:2, :2], np.linalg.inv(covariance[:2, :2]))

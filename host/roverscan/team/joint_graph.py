@@ -91,6 +91,12 @@ MATCH_DEGENERACY_RATIO = 0.15
 # Inter-rover matches taken within this much of B's travel (m) of each other share one match's
 # information (``_independent_shares``); 0 counts every match as independent.
 MATCH_CORRELATION_M = 3.0
+# Whether inter-rover matches tell the graph B's heading. They do not: measured against the truth
+# over five pairs (seeds 7 and 8), the mean heading a pair's grid matches imply for B's map was
+# 0.36° rms off (0.26° on average one way), the meeting estimate's 0.21° rms (0.04°), and a rover's
+# own keyframes matched to its own grid scatter by 0.3–0.7° in heading. The heading is left to the
+# meeting (mutual bearings); the matches keep their position information (``position_only``).
+MATCH_HEADING = False
 # Observation instants closer than this to an existing node share it.
 NODE_MERGE_S = 1e-3
 
@@ -382,7 +388,8 @@ def optimise_team(
             if GRID_MATCH_ENABLED:
                 edges += _grid_match_edges(by_id[a_id], chains[a_id], chains[b_id], placements[a_id], poses)
             for edge, share in zip(edges, _independent_shares(edges), strict=True):
-                graph.add_edge(edge.i, edge.j, edge.z, edge.information * share, robust=True)
+                information = edge.information if MATCH_HEADING else position_only(edge.information)
+                graph.add_edge(edge.i, edge.j, edge.z, information * share, robust=True)
             kinds += ["scan_match"] * len(edges)
             scan_matches[f"{a_id}-{b_id}"] = len(edges)
 
@@ -457,6 +464,17 @@ def _independent_shares(edges: Sequence[MatchEdge]) -> FloatArray:
     travel = np.array([e.travel_m for e in edges])
     together = np.abs(travel[:, None] - travel[None, :]) <= MATCH_CORRELATION_M
     return 1.0 / together.sum(axis=1)
+
+
+def position_only(information: FloatArray) -> FloatArray:
+    """A match's information (3×3) on its position alone: the heading marginalised out (the
+    Schur complement of the heading block), so the edge pins where B is, not which way it faces."""
+    out = np.zeros((3, 3))
+    if information[2, 2] <= 0.0:
+        out[:2, :2] = information[:2, :2]
+        return out
+    out[:2, :2] = information[:2, :2] - np.outer(information[:2, 2], information[2, :2]) / information[2, 2]
+    return out
 
 
 def _scan_match_edges(
