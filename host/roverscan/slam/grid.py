@@ -7,6 +7,7 @@ its value is taken to sit at the cell's centre, which is where bilinear interpol
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -100,6 +101,16 @@ class LogOddsGrid:
         """Grow the grid (keeping its cells aligned) so the box [lower, upper] plus a margin fits."""
         res = self.resolution
         rows, cols = self.log_odds.shape
+        # The common case, the box already inside, in scalar arithmetic (the array expressions
+        # below cost ~30 µs per map update).
+        origin_x, origin_y = float(self.origin[0]), float(self.origin[1])
+        if (
+            math.floor((float(lower[0]) - margin_m - origin_x) / res) >= 0
+            and math.floor((float(lower[1]) - margin_m - origin_y) / res) >= 0
+            and math.ceil((float(upper[0]) + margin_m - origin_x) / res) <= cols
+            and math.ceil((float(upper[1]) + margin_m - origin_y) / res) <= rows
+        ):
+            return
         lo_cells = np.floor((lower - margin_m - self.origin) / res).astype(int)
         hi_cells = np.ceil((upper + margin_m - self.origin) / res).astype(int)
         grow_lo = np.maximum(0, -lo_cells)  # x, y cells to add before
