@@ -7,7 +7,8 @@ map against the true walls, the dimensions, and what merging costs.
 Per meeting it prints our final estimate's error and the seed's KF's (``merge.pairs`` of
 report.json: at the meeting, against the trajectories aligned to the truth, and with each rover's
 own SLAM drift taken out). The wall RMSE takes each placed rover's cloud into the world through the
-reference rover's trajectory alignment and measures every point between 0.3 m and 2.5 m height
+reference rover's trajectory alignment (and, "alone", each rover's cloud through its own alignment:
+the single-rover floor the merge starts from) and measures every point between 0.3 m and 2.5 m height
 that lies within 15 cm of a true wall face (pillars, other rovers and furniture are left out).
 In a corridor it also prints the merged length between the end walls (each end seen by its own
 rover). Merging's cost is CPU time (``time.process_time``) against that of the per-rover mapping
@@ -136,11 +137,24 @@ def main() -> None:
                 f"; sigma {p['sigma']['x_m'] * 100:.1f}/{p['sigma']['y_m'] * 100:.1f} cm "
                 f"{p['sigma']['yaw_deg']:.2f} deg; ICP {icp_use}"
             )
+            before = p.get("before_joint_graph", {})
+            own = p.get("slam_error_at_meeting", {})
+            print(
+                f"    before the joint graph {before.get('translation_error_m', math.nan) * 100:.1f} cm "
+                f"{before.get('rotation_error_deg', math.nan):.2f} deg; each rover's own SLAM error at the "
+                "meeting (aligned): "
+                + ", ".join(
+                    f"{r} {e['translation_m'] * 100:.1f} cm {e['rotation_deg']:.2f} deg"
+                    for r, e in own.items()
+                )
+            )
         if "corridor" in name:
             length_error = end_wall_length_error(world, maps, survey, truth)
             print(f"  merged length between the end walls: {100 * length_error:+.1f} cm")
         if section["unplaced"]:
             print(f"  unplaced: {section['unplaced']}")
+        own = {m.rover_id: wall_rmse(world, [m], {m.rover_id: np.zeros(3)}, truth)[m.rover_id] for m in maps}
+        print("  wall RMSE, each rover alone: " + ", ".join(f"{r} {v * 100:.2f} cm" for r, v in own.items()))
         rigid = wall_rmse(world, maps, survey.placements, truth)
         print("  wall RMSE, rigid placement: " + ", ".join(f"{r} {v * 100:.2f} cm" for r, v in rigid.items()))
         if survey.merge.joint is not None:

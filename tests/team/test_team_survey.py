@@ -5,6 +5,7 @@ reported as not merged and each rover's own products are still made."""
 from __future__ import annotations
 
 import dataclasses
+import math
 from pathlib import Path
 from typing import Any
 
@@ -57,6 +58,19 @@ def test_the_meeting_is_found_and_the_maps_merged(report: dict[str, Any]) -> Non
     assert pair["meeting_rotation_error_deg"] < 0.5
     assert pair["seed_kf"]["rotation_error_deg"] > 2.0 * pair["rotation_error_deg"]
     assert pair["sigma"]["yaw_deg"] < 1.0
+    # Against the aligned trajectories the error also holds each rover's own SLAM error at the
+    # meeting: it cannot exceed the meeting's own error plus both rovers' positions' errors and A's
+    # heading error over the distance between the two (B is placed from A's pose).
+    own = pair["slam_error_at_meeting"]
+    assert set(own) == {"r1", "r2"}
+    lever_m = pair["encounter"]["closest_uwb_m"] + 0.5
+    bound = (
+        pair["meeting_translation_error_m"]
+        + own["r1"]["translation_m"]
+        + own["r2"]["translation_m"]
+        + math.radians(own["r1"]["rotation_deg"]) * lever_m
+    )
+    assert pair["translation_error_m"] <= bound + 1e-3
 
 
 def test_merged_cloud_spans_the_whole_corridor(report: dict[str, Any]) -> None:

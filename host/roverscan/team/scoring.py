@@ -9,7 +9,8 @@ counted again through the lever arm; SLAM distortion along the way would be blam
 
 ``meeting_error_*`` instead compares B's placed pose with where the truth says B stood relative to
 A's own SLAM pose at that instant: the error of the meeting estimate alone, with both rovers'
-SLAM drift taken out.
+SLAM drift taken out. ``slam_error_at_meeting`` gives, per rover, its own SLAM pose's error at
+the meeting after that alignment: the part of the first figure that is each rover's own.
 """
 
 from __future__ import annotations
@@ -82,6 +83,20 @@ def score_merge(section: dict[str, Any], slams: dict[str, SlamResult], truth: Gr
         for stage in ("meeting_estimate", "before_joint_graph"):
             if stage in pair:
                 pair[stage].update(transform_errors(_pose(pair[stage]), *args))
+        pair["slam_error_at_meeting"] = {r: slam_error_at(slams[r], truth.paths[r], stamp) for r in (a, b)}
+
+
+def slam_error_at(slam: SlamResult, path: TruePath, stamp: float) -> dict[str, float]:
+    """How far the rover's own SLAM pose at ``stamp`` lies from the truth once its whole trajectory
+    is aligned to its true path (``world_from_map``): what the "aligned" error of a meeting holds
+    besides the meeting itself, and no relative transform can remove."""
+    t = np.array([stamp])
+    placed = compose(world_from_map(slam, path), slam.pose_at(t)[0])
+    d = relative(true_poses_at(path, t)[0], placed)
+    return {
+        "translation_m": round(math.hypot(d[0], d[1]), 4),
+        "rotation_deg": round(abs(math.degrees(math.remainder(d[2], 2 * math.pi))), 4),
+    }
 
 
 def _pose(entry: dict[str, float]) -> FloatArray:
