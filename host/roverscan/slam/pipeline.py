@@ -122,21 +122,6 @@ def odometry_information(increment: FloatArray, config: SlamConfig) -> FloatArra
     return np.diag([1.0 / sigma_t**2, 1.0 / sigma_t**2, 1.0 / sigma_r**2])
 
 
-def along_track_information(previous_pose: FloatArray, increment: FloatArray, sigma_m: float) -> FloatArray:
-    """Information (3×3, map frame) on the position along the direction of an odometry increment
-    taken from ``previous_pose``: 1/σ² along it, nothing across or in heading. Zero for a step
-    without translation."""
-    length = float(np.hypot(increment[0], increment[1]))
-    information = np.zeros((3, 3))
-    if length < 1e-6:
-        return information
-    heading = float(previous_pose[2])
-    c, s = np.cos(heading), np.sin(heading)
-    direction = np.array([c * increment[0] - s * increment[1], s * increment[0] + c * increment[1]]) / length
-    information[:2, :2] = np.outer(direction, direction) / sigma_m**2
-    return information
-
-
 def range_weights(ranges: FloatArray, half_weight_range_m: float | None) -> FloatArray | None:
     """Weights 1 / (1 + (r / r½)²) of returns at ranges r: a lidar's noise grows with range, so a
     return at r½ counts half as much as a near one. None (unweighted, as Hector) when r½ is None."""
@@ -444,10 +429,6 @@ def run_slam(
             predicted = compose(poses[k - 1], increment)
             if config.use_odometry_prior:
                 prior_information = odometry_information(increment, config)
-                if odometry_scale.previous_featureless and config.featureless_along_track_sigma_m is not None:
-                    prior_information = prior_information + along_track_information(
-                        poses[k - 1], increment, config.featureless_along_track_sigma_m
-                    )
         else:
             predicted = compose(poses[k - 1], exp_twist(body_twist * (stamps[k] - stamps[k - 1])))
 
