@@ -2,7 +2,10 @@
 
 Prints, per world and seed, the SLAM's ATE (rms after rigid alignment against the true path at the
 scan stamps) with the pose-graph back end, without it (front end only), and of the wheel odometry,
-plus the loop closures found and the throughput (scans per second of CPU time).
+plus the loop closures found and the throughput (scans per second of CPU time). The SLAM's ATE is
+also split into its along-track and cross-track parts (rms of the aligned position error along and
+across the true heading): along-track error is position lost along a corridor's axis (wheel slip
+where nothing faces the travel), cross-track error is mostly heading error carried forward.
 
     .venv/bin/python bench/slam_sim.py [--worlds corridor,academic-block] [--seeds 1,2,3]
 """
@@ -18,7 +21,7 @@ from pathlib import Path
 import numpy as np
 
 from roverscan.config.team import default_team
-from roverscan.scoring import absolute_trajectory_error
+from roverscan.scoring import absolute_trajectory_error, align_se2, true_poses_at
 from roverscan.session.records import RoverStreams, TruePath
 from roverscan.sim.camera import CameraSettings
 from roverscan.sim.scenario import simulate_survey
@@ -44,6 +47,20 @@ def simulated(world_name: str, seed: int) -> tuple[RoverStreams, TruePath]:
     return streams, path
 
 
+def along_cross_track_rms(stamps: np.ndarray, poses: np.ndarray, path: TruePath) -> tuple[float, float]:
+    """rms (m) of the position error after the ATE's rigid alignment, split along and across the
+    true heading at each stamp (the two add up in quadrature to the ATE)."""
+    inside = (stamps >= path.t[0]) & (stamps <= path.t[-1])
+    truth = true_poses_at(path, stamps[inside])
+    estimated = poses[inside, :2]
+    rotation, translation = align_se2(estimated, truth[:, :2])
+    error = estimated @ rotation.T + translation - truth[:, :2]
+    heading = np.stack([np.cos(truth[:, 2]), np.sin(truth[:, 2])], axis=-1)
+    along = np.einsum("ij,ij->i", error, heading)
+    cross = heading[:, 0] * error[:, 1] - heading[:, 1] * error[:, 0]
+    return float(np.sqrt(np.mean(along**2))), float(np.sqrt(np.mean(cross**2)))
+
+
 def main() -> None:
     """Run every world and seed and print one line each."""
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
@@ -53,7 +70,7 @@ def main() -> None:
     rover = default_team(1)[0]
     print(
         f"{'world':<22}{'seed':>5}{'scans':>7}{'SLAM':>9}{'front end':>11}"
-        f"{'odometry':>10}{'loops':>7}{'scans/s':>9}"
+        f"{'odometry':>10}{'loops':>7}{'scans/s':>9}{'along':>8}{'cross':>8}"
     )
     for world_name in args.worlds.split(","):
         for seed in (int(s) for s in args.seeds.split(",")):
@@ -68,9 +85,11 @@ def main() -> None:
             ate = absolute_trajectory_error(result.stamps, result.poses, path).ate_rmse_m
             ate_front = absolute_trajectory_error(front.stamps, front.poses, path).ate_rmse_m
             ate_odo = absolute_trajectory_error(odo_stamps, odo, path).ate_rmse_m
+            along, cross = along_cross_track_rms(result.stamps, result.poses, path)
             print(
                 f"{world_name:<22}{seed:>5}{len(scans):>7}{100 * ate:>7.1f}cm{100 * ate_front:>9.1f}cm"
                 f"{100 * ate_odo:>8.1f}cm{len(result.loop_closures):>7}{rate:>9.0f}"
+                f"{100 * along:>6.1f}cm{100 * cross:>6.1f}cm"
             )
 
 
