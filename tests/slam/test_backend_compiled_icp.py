@@ -54,3 +54,21 @@ def test_compiled_loop_icp_reports_no_inliers_far_from_the_submap() -> None:
     _, _, share, rms = submap.refine(keyframes[1], far)
     assert share == 0.0
     assert rms == float("inf")
+
+
+def test_compiled_point_image_gives_the_same_correlative_search(monkeypatch: pytest.MonkeyPatch) -> None:
+    rng = np.random.default_rng(13)
+    frames = np.array([[1.0 + 0.15 * k, 0.5, 0.1 + 0.03 * k] for k in range(5)])
+    keyframes = [_returns(f, rng) for f in frames]
+    submap = Submap(submap_points(keyframes, frames, 2), LoopSearchSettings())
+    query_pose = np.array([1.4, 0.9, 0.3])
+    query = _returns(query_pose, rng)
+    truth = relative(frames[2], query_pose)
+    guess = truth + np.array([0.45, -0.3, 0.12])  # a drifted guess, inside the ±1 m / ±15° window
+    compiled = submap.correlative_search(query, guess)
+    monkeypatch.setattr(kernels, "AVAILABLE", False)
+    reference = submap.correlative_search(query, guess)
+    np.testing.assert_array_equal(compiled[0], reference[0])
+    assert compiled[1:] == pytest.approx(reference[1:], rel=1e-6)
+    assert np.hypot(*(compiled[0][:2] - truth[:2])) < 0.1  # the peak is the true pose's cell
+    assert compiled[2] < compiled[1]  # the runner-up stands below the peak

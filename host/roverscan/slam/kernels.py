@@ -587,6 +587,68 @@ def _loop_icp(
     return inliers / count, math.sqrt(squared / inliers)
 
 
+def _point_image(
+    scan: FloatArray, x: float, y: float, yaw: float, origin_x: float, origin_y: float, resolution: float
+) -> tuple[NDArray[np.float32], int, int]:
+    """The scan's returns moved by the pose (eq. 5) counted into the cells of a grid with the given
+    origin and resolution, cropped to the cells they occupy: the image (rows, columns) and its
+    first cell's column and row — the template of the loop search's correlation."""
+    count = scan.shape[0]
+    c = math.cos(yaw)
+    s = math.sin(yaw)
+    cols = np.empty(count, dtype=np.int64)
+    rows = np.empty(count, dtype=np.int64)
+    for i in range(count):
+        cols[i] = math.floor((x + c * scan[i, 0] - s * scan[i, 1] - origin_x) / resolution)
+        rows[i] = math.floor((y + s * scan[i, 0] + c * scan[i, 1] - origin_y) / resolution)
+    col0 = cols.min()
+    row0 = rows.min()
+    image = np.zeros((rows.max() - row0 + 1, cols.max() - col0 + 1), dtype=np.float32)
+    for i in range(count):
+        image[rows[i] - row0, cols[i] - col0] += 1.0
+    return image, col0, row0
+
+
+def _point_correlation(
+    scan: FloatArray,
+    x: float,
+    y: float,
+    yaw: float,
+    field: NDArray[np.float32],
+    origin_x: float,
+    origin_y: float,
+    resolution: float,
+    half: int,
+) -> NDArray[np.float32]:
+    """Mean field value of the scan's returns moved by the pose (eq. 5) and then by every
+    translation of ±``half`` cells: scores[half + dr, half + dc] for a shift of dr rows and dc
+    columns (0 off the field). The same numbers as the cross-correlation of the scan's point image
+    with the field (``cv2.matchTemplate``, TM_CCORR), read at the returns only: for a window of a
+    few cells that is ~10× less work than correlating the whole, mostly empty, image."""
+    count = scan.shape[0]
+    c = math.cos(yaw)
+    s = math.sin(yaw)
+    size = 2 * half + 1
+    field_rows, field_cols = field.shape
+    sums = np.zeros((size, size))
+    for i in range(count):
+        col = math.floor((x + c * scan[i, 0] - s * scan[i, 1] - origin_x) / resolution)
+        row = math.floor((y + s * scan[i, 0] + c * scan[i, 1] - origin_y) / resolution)
+        for a in range(size):
+            r = row - half + a
+            if r < 0 or r >= field_rows:
+                continue
+            for b in range(size):
+                q = col - half + b
+                if 0 <= q < field_cols:
+                    sums[a, b] += field[r, q]
+    scores = np.empty((size, size), dtype=np.float32)
+    for a in range(size):
+        for b in range(size):
+            scores[a, b] = sums[a, b] / count
+    return scores
+
+
 if AVAILABLE:
     # Compiled in dependency order: the level loop calls the compiled Hessian and wrap.
     _hessian = njit(cache=True, nogil=True)(_hessian)
@@ -599,6 +661,8 @@ if AVAILABLE:
     _point_to_line_normal_equations = njit(cache=True, nogil=True)(_point_to_line_normal_equations)
     _refine_point_to_line = njit(cache=True, nogil=True)(_refine_point_to_line)
     _loop_icp = njit(cache=True, nogil=True)(_loop_icp)
+    _point_image = njit(cache=True, nogil=True)(_point_image)
+    _point_correlation = njit(cache=True, nogil=True)(_point_correlation)
 hessian_kernel = _hessian
 update_cells = _update_cells
 fan_outline = _fan_outline
@@ -608,3 +672,5 @@ nearest_in_cells = _nearest_in_cells
 point_to_line_normal_equations = _point_to_line_normal_equations
 refine_point_to_line = _refine_point_to_line
 loop_icp = _loop_icp
+point_image = _point_image
+point_correlation = _point_correlation

@@ -21,6 +21,7 @@ the directions it can see.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Any
 
 import cv2
 import numpy as np
@@ -36,6 +37,11 @@ FloatArray = NDArray[np.float64]
 _ICP_STAGE_DISTANCES_M = (0.15, 0.05)
 # A return this close to the submap after the ICP is an inlier (m).
 _INLIER_DISTANCE_M = 0.05
+# Search windows up to ±this many cells are scored at the returns only (kernels.point_correlation);
+# wider ones by correlating the scan's whole point image with the field (cv2.matchTemplate), whose
+# cost grows less with the window. Measured (CPU, same searches): the simulated academic block's
+# 44 searches (±0.3 m and ±1 m) 95 → 10 ms; 300 of Freiburg 079's (191 of them ±2 m) 800 → 560 ms.
+_POINTWISE_MAX_HALF_CELLS = 25
 
 
 @dataclass(frozen=True)
@@ -94,6 +100,7 @@ class Submap:
         occupied[cells[:, 1], cells[:, 0]] = 0
         distance = cv2.distanceTransform(occupied, cv2.DIST_L2, 5) * res
         self.field = np.exp(-0.5 * (distance / settings.field_sigma_m) ** 2).astype(np.float32)
+        self._field_origin = (float(self.origin[0]), float(self.origin[1]))
         self.points = np.ascontiguousarray(points, dtype=np.float64)
         self._tree: cKDTree | None = None
         if normals is None:
@@ -129,17 +136,20 @@ class Submap:
         steps = round(min(window_rad, s.window_rad) / s.angle_step_rad)
         exclusion = int(np.ceil(s.peak_exclusion_m / res))
         peaks: list[tuple[float, FloatArray, float]] = []  # per rotation: top, its pose, best elsewhere
+        scan = np.ascontiguousarray(scan, dtype=np.float64)
         for k in range(-steps, steps + 1):
             yaw = guess[2] + k * s.angle_step_rad
-            moved = transform_points(np.array([guess[0], guess[1], yaw]), scan)
-            cells = np.floor((moved - self.origin) / res).astype(np.intp)
-            lo = cells.min(axis=0)
-            hi = cells.max(axis=0)
-            r0, r1 = lo[1] - half, hi[1] + half + 1
-            c0, c1 = lo[0] - half, hi[0] + half + 1
-            template = np.zeros((hi[1] - lo[1] + 1, hi[0] - lo[0] + 1), dtype=np.float32)
-            np.add.at(template, (cells[:, 1] - lo[1], cells[:, 0] - lo[0]), 1.0)
-            scores = cv2.matchTemplate(self._field_window(r0, r1, c0, c1), template, cv2.TM_CCORR) / len(scan)
+            scores: NDArray[np.floating[Any]]
+            if kernels.AVAILABLE and half <= _POINTWISE_MAX_HALF_CELLS:
+                scores = kernels.point_correlation(
+                    scan, float(guess[0]), float(guess[1]), yaw, self.field, *self._field_origin, res, half
+                )
+            else:
+                template, col, row = self._point_image(scan, np.array([guess[0], guess[1], yaw]))
+                r0, r1 = row - half, row + template.shape[0] + half
+                c0, c1 = col - half, col + template.shape[1] + half
+                window_field = self._field_window(r0, r1, c0, c1)
+                scores = cv2.matchTemplate(window_field, template, cv2.TM_CCORR) / len(scan)
             _, top, _, (col, row) = cv2.minMaxLoc(scores)
             pose = np.array([guess[0] + (col - half) * res, guess[1] + (row - half) * res, yaw])
             # This rotation's best pose away from its own peak (a second bay of a corridor, …).
@@ -155,6 +165,22 @@ class Submap:
             far = float(np.hypot(*(pose[:2] - best_pose[:2]))) > s.peak_exclusion_m
             runner_up = max(runner_up, top if far else elsewhere)
         return best_pose, best_score, runner_up
+
+    def _point_image(self, scan: FloatArray, pose: FloatArray) -> tuple[NDArray[np.float32], int, int]:
+        """The scan at ``pose`` counted into the field's cells, cropped to the cells it occupies,
+        with the column and row of its first cell."""
+        res = self.settings.field_resolution_m
+        if kernels.AVAILABLE:
+            image, col, row = kernels.point_image(
+                scan, float(pose[0]), float(pose[1]), float(pose[2]), *self._field_origin, res
+            )
+            return image, int(col), int(row)
+        cells = np.floor((transform_points(pose, scan) - self.origin) / res).astype(np.intp)
+        lo = cells.min(axis=0)
+        hi = cells.max(axis=0)
+        image = np.zeros((hi[1] - lo[1] + 1, hi[0] - lo[0] + 1), dtype=np.float32)
+        np.add.at(image, (cells[:, 1] - lo[1], cells[:, 0] - lo[0]), 1.0)
+        return image, int(lo[0]), int(lo[1])
 
     def _field_window(self, r0: int, r1: int, c0: int, c1: int) -> NDArray[np.float32]:
         """Rows r0:r1, columns c0:c1 of the field, zero (no surface) outside it."""
