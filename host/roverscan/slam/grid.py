@@ -171,11 +171,17 @@ class LogOddsGrid:
         if len(endpoints) == 0:
             return
         res = self.resolution
-        lower = np.minimum(endpoints.min(axis=0), sensor_xy)
-        upper = np.maximum(endpoints.max(axis=0), sensor_xy)
+        if kernels.AVAILABLE:
+            lower, upper = kernels.box_around(endpoints, sensor_xy)
+        else:
+            lower = np.minimum(endpoints.min(axis=0), sensor_xy)
+            upper = np.maximum(endpoints.max(axis=0), sensor_xy)
         self.ensure_contains(lower, upper, margin_m=4 * res)
-        c_lo, r_lo = np.floor((lower - self.origin) / res).astype(int) - 1
-        c_hi, r_hi = np.ceil((upper - self.origin) / res).astype(int) + 2
+        origin_x, origin_y = float(self.origin[0]), float(self.origin[1])
+        c_lo = math.floor((float(lower[0]) - origin_x) / res) - 1
+        r_lo = math.floor((float(lower[1]) - origin_y) / res) - 1
+        c_hi = math.ceil((float(upper[0]) - origin_x) / res) + 2
+        r_hi = math.ceil((float(upper[1]) - origin_y) / res) + 2
         window = self.log_odds[r_lo:r_hi, c_lo:c_hi]
         mask = np.zeros(window.shape, dtype=np.uint8)
         if kernels.AVAILABLE:

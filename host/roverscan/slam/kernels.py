@@ -210,6 +210,17 @@ def _update_cells(
                     probability_row[col0 + j] = p / (p + (1.0 - p) * shrink)
 
 
+def _box_around(points: FloatArray, centre: FloatArray) -> tuple[FloatArray, FloatArray]:
+    """The smallest box (lower corner, upper corner) holding the points (N, 2) and ``centre``."""
+    lower = centre.copy()
+    upper = centre.copy()
+    for i in range(points.shape[0]):
+        for a in range(2):
+            lower[a] = min(lower[a], points[i, a])
+            upper[a] = max(upper[a], points[i, a])
+    return lower, upper
+
+
 def _fan_outline(
     sensor_x: float,
     sensor_y: float,
@@ -656,6 +667,7 @@ if AVAILABLE:
     _gauss_newton_level = njit(cache=True, nogil=True)(_gauss_newton_level)
     _update_cells = njit(cache=True, nogil=True)(_update_cells)
     _fan_outline = njit(cache=True, nogil=True)(_fan_outline)
+    _box_around = njit(cache=True, nogil=True)(_box_around)
     _fan_cells = njit(cache=True, nogil=True)(_fan_cells)
     _nearest_in_cells = njit(cache=True, nogil=True)(_nearest_in_cells)
     _point_to_line_normal_equations = njit(cache=True, nogil=True)(_point_to_line_normal_equations)
@@ -666,6 +678,7 @@ if AVAILABLE:
 hessian_kernel = _hessian
 update_cells = _update_cells
 fan_outline = _fan_outline
+box_around = _box_around
 fan_cells = _fan_cells
 gauss_newton_level = _gauss_newton_level
 nearest_in_cells = _nearest_in_cells
