@@ -92,6 +92,7 @@ class LogOddsGrid:
         # The occupancy probability 1 / (1 + e^−l) of every cell, kept in step with the log-odds by
         # every update, so the matcher's many reads cost no exponentials.
         self.probability = np.full((cells, cells), 0.5, dtype=np.float32)
+        self._probability_deferred = False
         self.log_odds_free = float(log_odds_free)
         self.log_odds_occupied = float(log_odds_occupied)
         self.log_odds_limit = float(log_odds_limit)
@@ -161,6 +162,17 @@ class LogOddsGrid:
         return np.where(inside, m, 0.5), gradient
 
     # --- writing ---
+    def defer_probability(self) -> None:
+        """Stop keeping the probabilities in step with the updates until :meth:`refresh_probability`
+        (a map drawn from many keyframes at once is read only when it is finished)."""
+        self._probability_deferred = True
+
+    def refresh_probability(self) -> None:
+        """Every cell's probability from its log-odds, and keep them in step again."""
+        # In double precision, as the compiled update computes a hit cell's probability.
+        self.probability = (1.0 / (1.0 + np.exp(-self.log_odds.astype(np.float64)))).astype(np.float32)
+        self._probability_deferred = False
+
     def update(self, sensor_xy: FloatArray, endpoints: FloatArray, free_endpoints: FloatArray) -> None:
         """Hector's map update: cells the beams crossed become freer, the end cells more occupied.
 
@@ -206,6 +218,7 @@ class LogOddsGrid:
                 self.log_odds_free,
                 self.log_odds_occupied,
                 self.log_odds_limit,
+                not self._probability_deferred,
             )
             return
         outline = np.round((free_endpoints - self.origin) / res * (1 << _POLY_SHIFT)).astype(np.int32)

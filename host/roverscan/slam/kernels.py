@@ -175,10 +175,12 @@ def _update_cells(
     log_odds_free: float,
     log_odds_occupied: float,
     limit: float,
+    probability_too: bool,
 ) -> None:
     """Hector's map update of one scan: every cell hit by a return gets ``log_odds_occupied`` once,
     every other cell of the rasterised free fan (``fan`` = 1, its window at row0, col0) gets
-    ``log_odds_free``; clamped to ±limit, the probability kept in step.
+    ``log_odds_free``; clamped to ±limit, the probability kept in step (unless not
+    ``probability_too``: a map being rebuilt computes its probabilities once at the end).
 
     A free cell's probability follows from its old one without an exponential: with p = 1/(1+e^−l),
     p' = 1/(1+e^−(l+l_free)) = p / (p + (1 − p)·e^−l_free) (the exponentials were ~⅓ of the
@@ -191,7 +193,16 @@ def _update_cells(
         fan[r - row0, c - col0] = 2
         value = min(log_odds[r, c] + log_odds_occupied, limit)
         log_odds[r, c] = value
-        probability[r, c] = 1.0 / (1.0 + math.exp(-value))
+        if probability_too:
+            probability[r, c] = 1.0 / (1.0 + math.exp(-value))
+    if not probability_too:
+        for i in range(fan.shape[0]):
+            fan_row = fan[i]
+            log_odds_row = log_odds[row0 + i]
+            for j in range(fan.shape[1]):
+                if fan_row[j] == 1:
+                    log_odds_row[col0 + j] = max(log_odds_row[col0 + j] + log_odds_free, -limit)
+        return
     shrink = math.exp(-log_odds_free)
     floor_probability = 1.0 / (1.0 + math.exp(limit))
     for i in range(fan.shape[0]):

@@ -545,9 +545,12 @@ def rebuilt_map(
     extent = np.concatenate([transform_points(poses[k], keyframes.points[k]) for k in drawn] + [poses[:, :2]])
     for grid in levels:
         grid.ensure_contains(extent.min(axis=0), extent.max(axis=0), margin_m=4 * grid.resolution)
+        grid.defer_probability()  # computed once at the end
     for k in drawn:
         beam_order, sample_count = beams[k]
         update_map(levels, poses[k], keyframes.points[k], beam_order, sample_count, mount)
+    for grid in levels:
+        grid.refresh_probability()
     return levels
 
 
