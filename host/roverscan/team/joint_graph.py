@@ -21,7 +21,9 @@ the other rovers' observations say they should:
   rms and ambiguity checks), for every pair of placed rovers, wherever their keyframes lie within
   ``SCAN_MATCH_RADIUS_M`` of each other in the placement; and every other keyframe of B matched
   scan-to-map against A's whole occupancy grid (occupied cells) in a tight window (±0.3 m, ±2°)
-  around its placement, so that B's route is tied to A's map wherever A saw it from afar.
+  around its placement, so that B's route is tied to A's map wherever A saw it from afar. A match
+  tells where B is, not which way it faces (``position_only``), and the matches of a pair taken
+  close together along B's travel share one match's information (``_independent_shares``).
 
 All inter-rover edges are robust (the pose graph's Cauchy kernel); the graph is solved by
 ``slam.posegraph``. A rover's corrected trajectory is its SLAM pose_at with the node corrections
