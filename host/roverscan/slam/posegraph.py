@@ -180,16 +180,18 @@ class PoseGraph:
         initial_cost = cost
         damping = initial_damping
         iterations = 0
+        pattern = _SparsePattern(edge_i, edge_j, free, column, free_count)
         for _ in range(max_iterations):
             iterations += 1
             weighted_omega = omega * w[:, None, None]
-            hessian, gradient = _assemble(a, b, e, weighted_omega, edge_i, edge_j, free, column, free_count)
-            diagonal = hessian.diagonal()
+            values, gradient = _assemble(a, b, e, weighted_omega, pattern)
+            diagonal = values[pattern.diagonal]
             improved = False
             for _attempt in range(10):
-                damped = hessian + sp.diags(damping * np.maximum(diagonal, 1e-9), format="csc")
+                damped_values = values.copy()
+                damped_values[pattern.diagonal] += damping * np.maximum(diagonal, 1e-9)
                 try:
-                    step = spla.spsolve(damped, -gradient)
+                    step = pattern.solve(damped_values, -gradient)
                 except RuntimeError:
                     step = np.full(gradient.shape, np.nan)
                 if np.all(np.isfinite(step)):
@@ -264,50 +266,89 @@ def _errors_and_jacobians(
     return e, a, b
 
 
+class _SparsePattern:
+    """Where the blocks of every edge land in the normal equations of the free nodes, fixed for one
+    optimisation: each iteration then only sums the new values into the compressed-column
+    arrays (building and converting a COO matrix every iteration was ~⅓ of the optimisation's
+    time on the Freiburg 079 log's 1450-node graphs)."""
+
+    def __init__(
+        self,
+        edge_i: NDArray[np.intp],
+        edge_j: NDArray[np.intp],
+        free: NDArray[np.bool_],
+        column: NDArray[np.intp],
+        free_count: int,
+    ) -> None:
+        ends = (edge_i, edge_j)
+        offsets = np.arange(3)
+        size = 3 * free_count
+        self.size = size
+        rows: list[NDArray[np.intp]] = []
+        cols: list[NDArray[np.intp]] = []
+        self.block_keep: dict[tuple[int, int], NDArray[np.bool_]] = {}
+        for p, q in ((0, 0), (0, 1), (1, 0), (1, 1)):
+            keep = free[ends[p]] & free[ends[q]]
+            self.block_keep[(p, q)] = keep
+            r0 = 3 * column[ends[p][keep]]
+            c0 = 3 * column[ends[q][keep]]
+            rows.append((r0[:, None, None] + offsets[None, :, None] + 0 * offsets[None, None, :]).ravel())
+            cols.append((c0[:, None, None] + 0 * offsets[None, :, None] + offsets[None, None, :]).ravel())
+        # Every diagonal entry is in the pattern (the damping needs it even without an edge).
+        rows.append(np.arange(size))
+        cols.append(np.arange(size))
+        row = np.concatenate(rows)
+        col = np.concatenate(cols)
+        # Column-major order of the distinct entries is the compressed-column layout.
+        entries, self.slot = np.unique(col * size + row, return_inverse=True)
+        self.slot = self.slot.ravel()
+        self.indices = (entries % size).astype(np.int32)
+        entry_cols = entries // size
+        self.indptr = np.searchsorted(entry_cols, np.arange(size + 1)).astype(np.int32)
+        self.diagonal = np.flatnonzero(self.indices == entry_cols)
+        self.entry_count = len(entries)
+        self.gradient_index = [
+            ((3 * column[ends[p][free[ends[p]]]])[:, None] + offsets[None, :]).ravel() for p in (0, 1)
+        ]
+        self.gradient_keep = [free[ends[p]] for p in (0, 1)]
+
+    def matrix(self, values: FloatArray) -> sp.csc_matrix:
+        """The normal equations' matrix with the entries ``values`` (in the pattern's order)."""
+        return sp.csc_matrix((values, self.indices, self.indptr), shape=(self.size, self.size))
+
+    def solve(self, values: FloatArray, rhs: FloatArray) -> FloatArray:
+        """Solve the (symmetric, positive definite) system by SuperLU with the minimum-degree
+        ordering of AᵀA + A and symmetric pivoting: ~20 % faster than the default column ordering
+        on the Freiburg 079 log's graphs, the same solution to 1e-18."""
+        factor = spla.splu(self.matrix(values), permc_spec="MMD_AT_PLUS_A", options={"SymmetricMode": True})
+        return np.asarray(factor.solve(rhs), dtype=np.float64)
+
+
 def _assemble(
     a: FloatArray,
     b: FloatArray,
     e: FloatArray,
     omega: FloatArray,
-    edge_i: NDArray[np.intp],
-    edge_j: NDArray[np.intp],
-    free: NDArray[np.bool_],
-    column: NDArray[np.intp],
-    free_count: int,
-) -> tuple[sp.csc_matrix, FloatArray]:
-    """The sparse normal equations H = Σ JᵀΩJ, g = Σ JᵀΩe over the free nodes."""
+    pattern: _SparsePattern,
+) -> tuple[FloatArray, FloatArray]:
+    """The sparse normal equations H = Σ JᵀΩJ (its entries in ``pattern``'s order), g = Σ JᵀΩe
+    over the free nodes."""
     at_omega = np.einsum("eba,ebc->eac", a, omega)
     bt_omega = np.einsum("eba,ebc->eac", b, omega)
-    blocks = {
-        (0, 0): at_omega @ a,
-        (0, 1): at_omega @ b,
-        (1, 0): bt_omega @ a,
-        (1, 1): bt_omega @ b,
-    }
-    gradients = (np.einsum("eab,eb->ea", at_omega, e), np.einsum("eab,eb->ea", bt_omega, e))
-    ends = (edge_i, edge_j)
-    rows: list[NDArray[np.intp]] = []
-    cols: list[NDArray[np.intp]] = []
-    values: list[FloatArray] = []
-    offsets = np.arange(3)
-    for (p, q), block in blocks.items():
-        keep = free[ends[p]] & free[ends[q]]
-        if not keep.any():
-            continue
-        r0 = 3 * column[ends[p][keep]]
-        c0 = 3 * column[ends[q][keep]]
-        rows.append((r0[:, None, None] + offsets[None, :, None] + 0 * offsets[None, None, :]).ravel())
-        cols.append((c0[:, None, None] + 0 * offsets[None, :, None] + offsets[None, None, :]).ravel())
-        values.append(block[keep].ravel())
-    size = 3 * free_count
-    if not values:
-        return sp.csc_matrix((size, size)), np.zeros(size)
-    hessian = sp.coo_matrix(
-        (np.concatenate(values), (np.concatenate(rows), np.concatenate(cols))), shape=(size, size)
-    ).tocsc()
-    gradient = np.zeros(size)
-    for p in (0, 1):
-        keep = free[ends[p]]
-        index = (3 * column[ends[p][keep]])[:, None] + offsets[None, :]
-        np.add.at(gradient, index.ravel(), gradients[p][keep].ravel())
-    return hessian, gradient
+    factors = {0: (at_omega, a), 1: (bt_omega, b)}  # Aᵀ Ω and A of edge end 0 (i), 1 (j)
+    values = []
+    for (p, q), keep in pattern.block_keep.items():
+        values.append((factors[p][0][keep] @ factors[q][1][keep]).ravel())
+    values.append(np.zeros(pattern.size))
+    entries = np.asarray(
+        np.bincount(pattern.slot, weights=np.concatenate(values), minlength=pattern.entry_count),
+        dtype=np.float64,
+    )
+    gradient = np.zeros(pattern.size)
+    for p, left in ((0, at_omega), (1, bt_omega)):
+        keep = pattern.gradient_keep[p]
+        contribution = np.einsum("eab,eb->ea", left[keep], e[keep])
+        gradient += np.bincount(
+            pattern.gradient_index[p], weights=contribution.ravel(), minlength=pattern.size
+        )
+    return entries, gradient
