@@ -95,7 +95,9 @@ class KeyframeGraph:
 
     def __post_init__(self) -> None:
         c = self.config
-        self.settings = LoopSearchSettings(window_m=c.loop_window_m, window_rad=c.loop_window_rad)
+        self.settings = LoopSearchSettings(
+            window_m=c.loop_window_m, window_rad=c.loop_window_rad, range_weight_m=c.loop_range_weight_m
+        )
 
     def is_due(self, front_pose: FloatArray) -> bool:
         """Whether the front end moved far enough since the last keyframe for a new one."""

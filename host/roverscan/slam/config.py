@@ -249,6 +249,14 @@ class SlamConfig(BaseModel):
     loop_window_rad: Positive = Field(
         default=0.26, description="Half-width of the correlative search window in heading."
     )
+    loop_range_weight_m: Positive | None = Field(
+        default=2.0,
+        description="The loop ICP weighs each return 1/(1+(r/r½)²) by its range r, as the front end's "
+        "matching does (loops.LoopSearchSettings.range_weight_m): the rover's lidar noise grows with "
+        "range (simulated academic-block and new-building, seeds 1–3: loop edges' error 1.63 → 1.44 cm "
+        "mean). None weighs every return alike (SICK-class scanners, 1 cm noise at every range: with "
+        "the weights ACES's loops failed, 0.049 → 0.23 m).",
+    )
     map_keyframe_spacing_m: NonNegative = Field(
         default=0.5,
         description="A rebuilt map draws only the newest of the keyframes closer than this (and "

@@ -41,6 +41,9 @@ SICK_LOG_CONFIG = SlamConfig(
     # 0.37° → 0.30°). A 2 mm translation floor as well broke ACES's loops (0.03 → 0.92 m), so that
     # floor stays at 5 mm.
     odometry_sigma_rotation_min_rad=0.001,
+    # Their noise does not grow with range: the loop ICP weighs every return alike (range weights
+    # lost ACES's loops, 0.049 → 0.23 m; Freiburg 079 0.0390 → 0.0395 m).
+    loop_range_weight_m=None,
 )
 
 

@@ -489,6 +489,7 @@ def _refine_point_to_line(
 
 def _loop_icp(
     scan: FloatArray,
+    weights: FloatArray,
     pose: FloatArray,
     map_points: FloatArray,
     map_normals: FloatArray,
@@ -509,9 +510,10 @@ def _loop_icp(
     (updated in place), re-pairing every return with its nearest submap point each iteration
     (``_nearest_in_cells``, cells of side ``cell_size`` ≥ every stage distance). One stage per
     entry of ``stage_distances`` (the pairing limit), each of at most ``stage_iterations``
-    steps, ending early once a step is below ``convergence``. The last iteration's Hessian JᵀJ
-    goes into ``hessian``. Returns the share of returns within ``inlier_distance`` of the submap
-    at the final pose and their rms distance (0 and inf when a stage had fewer than 10 pairs)."""
+    steps, ending early once a step is below ``convergence``. Each pair counts with its return's
+    ``weights`` entry; the last iteration's weighted Hessian JᵀWJ goes into ``hessian``. Returns
+    the share of returns within ``inlier_distance`` of the submap at the final pose and their rms
+    distance (0 and inf when a stage had fewer than 10 pairs)."""
     count = scan.shape[0]
     nearest = np.empty(count, dtype=np.int64)
     for stage in range(stage_distances.shape[0]):
@@ -553,17 +555,18 @@ def _loop_icp(
                 ny = map_normals[j, 1]
                 dx = pose[0] + arm_x - map_points[j, 0]
                 dy = pose[1] + arm_y - map_points[j, 1]
+                w = weights[i]
                 residual = nx * dx + ny * dy
                 j2 = ny * arm_x - nx * arm_y
-                hessian[0, 0] += nx * nx
-                hessian[0, 1] += nx * ny
-                hessian[0, 2] += nx * j2
-                hessian[1, 1] += ny * ny
-                hessian[1, 2] += ny * j2
-                hessian[2, 2] += j2 * j2
-                g0 += nx * residual
-                g1 += ny * residual
-                g2 += j2 * residual
+                hessian[0, 0] += w * nx * nx
+                hessian[0, 1] += w * nx * ny
+                hessian[0, 2] += w * nx * j2
+                hessian[1, 1] += w * ny * ny
+                hessian[1, 2] += w * ny * j2
+                hessian[2, 2] += w * j2 * j2
+                g0 += w * nx * residual
+                g1 += w * ny * residual
+                g2 += w * j2 * residual
             if pairs < 10:
                 return 0.0, math.inf
             hessian[1, 0] = hessian[0, 1]

@@ -68,6 +68,12 @@ class LoopSearchSettings:
     # Neighbouring returns' errors are correlated (the same wall, the same grid of the submap), so
     # the ICP Hessian of N returns is scaled to this many independent ones.
     effective_returns: float = 25.0
+    # The ICP weighs each return 1 / (1 + (r / r½)²) by its range r from base_link (the lidar's
+    # noise grows with range, as in the front end's matching); None weighs all returns alone.
+    # Against submaps drawn at the true poses (simulated academic-block and new-building seeds 1
+    # and 3) r½ = 2 m cut the loop edges' translation error 1.21/1.02/1.60/1.34 cm →
+    # 0.98/0.74/1.30/1.09 cm, the heading error the same (0.17–0.19°).
+    range_weight_m: float | None = None
 
 
 @dataclass(frozen=True)
@@ -191,16 +197,22 @@ class Submap:
             window[a0 - r0 : a1 - r0, b0 - c0 : b1 - c0] = self.field[a0:a1, b0:b1]
         return window
 
-    def refine(self, scan: FloatArray, pose: FloatArray) -> tuple[FloatArray, FloatArray, float, float]:
-        """Point-to-line ICP from ``pose``: the refined pose, its Hessian (3, 3, per m²), the share
+    def refine(
+        self, scan: FloatArray, pose: FloatArray, weights: FloatArray | None = None
+    ) -> tuple[FloatArray, FloatArray, float, float]:
+        """Point-to-line ICP from ``pose``, each return's pair counted with its ``weights`` entry
+        (all 1 when None): the refined pose, its weighted Hessian JᵀWJ (3, 3, per m²), the share
         of returns within 0.05 m of the submap and their rms distance."""
         s = self.settings
         pose = pose.copy()
         hessian = np.zeros((3, 3))
+        if weights is None:
+            weights = np.ones(len(scan))
         stage_iterations = max(s.icp_iterations // 2, 1)
         if self._cells is not None:
             share, rms = kernels.loop_icp(
                 np.ascontiguousarray(scan, dtype=np.float64),
+                np.ascontiguousarray(weights, dtype=np.float64),
                 pose,
                 self.points,
                 self.normals,
@@ -227,12 +239,14 @@ class Submap:
             n = self.normals[index[ok]]
             p = moved[ok]
             q = self.points[index[ok]]
+            w = weights[ok]
             residual = np.einsum("ij,ij->i", n, p - q)
             # ∂(n·(R p_b + t − q))/∂(tx, ty, ψ) with the rotation about the pose's position.
             arm = p - pose[:2]
             jacobian = np.stack([n[:, 0], n[:, 1], n[:, 1] * arm[:, 0] - n[:, 0] * arm[:, 1]], axis=-1)
-            hessian = jacobian.T @ jacobian
-            step = np.linalg.solve(hessian + np.eye(3) * 1e-6, -jacobian.T @ residual)
+            weighted = jacobian * w[:, None]
+            hessian = weighted.T @ jacobian
+            step = np.linalg.solve(hessian + np.eye(3) * 1e-6, -weighted.T @ residual)
             pose = pose + step
             pose[2] = float(wrap_angle(pose[2]))
             if np.abs(step).max() < s.icp_convergence or stage_iteration >= stage_iterations:
@@ -259,7 +273,10 @@ def match_loop(
     coarse, score, runner_up = submap.correlative_search(scan, guess, window)
     if score < s.min_score:
         return None
-    pose, hessian, share, rms = submap.refine(scan, coarse)
+    weights = np.ones(len(scan))
+    if s.range_weight_m is not None:
+        weights = 1.0 / (1.0 + (np.hypot(scan[:, 0], scan[:, 1]) / s.range_weight_m) ** 2)
+    pose, hessian, share, rms = submap.refine(scan, coarse, weights)
     if share < s.min_inlier_share or rms > s.max_inlier_rms_m:
         return None
     if float(np.hypot(*(pose[:2] - coarse[:2]))) > 0.15:
@@ -270,7 +287,8 @@ def match_loop(
     # featureless corridor the flat direction carries (almost) no information anyway.
     if well_constrained and runner_up > s.max_peak_ratio * score:
         return None
-    scale = min(1.0, s.effective_returns / len(scan)) / s.residual_sigma_m**2
+    # The weighted Hessian of Σw returns, scaled to effective_returns returns of full weight.
+    scale = min(1.0, s.effective_returns / float(weights.sum())) / s.residual_sigma_m**2
     information = _information_in_measurement_frame(hessian * scale, pose)
     return LoopMatch(pose, information, score, share, rms)
 
