@@ -21,6 +21,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 from numpy.typing import NDArray
+from scipy.spatial import cKDTree
 
 from roverscan.slam.config import SlamConfig
 from roverscan.slam.loops import (
@@ -240,26 +241,22 @@ class KeyframeGraph:
         poses = self.graph.poses
         if spacing <= 0 or len(poses) == 0:
             return list(range(len(poses)))
-        cells = np.floor(poses[:, :2] / spacing).astype(np.int64)
-        taken: dict[tuple[int, int], list[int]] = {}
-        keep: list[int] = []
+        # Pairs of keyframes closer than the spacing and the angle, each with its newer one.
+        pairs = cKDTree(poses[:, :2]).query_pairs(spacing * (1 + 1e-9), output_type="ndarray")
+        older, newer = pairs.min(axis=1), pairs.max(axis=1)
+        close = (np.hypot(poses[newer, 0] - poses[older, 0], poses[newer, 1] - poses[older, 1]) < spacing) & (
+            np.abs(wrap_angle(poses[newer, 2] - poses[older, 2])) < self.config.keyframe_angle_rad
+        )
+        older, newer = older[close], newer[close]
+        order = np.argsort(older, kind="stable")
+        older, newer = older[order], newer[order]
+        starts = np.searchsorted(older, np.arange(len(poses) + 1))
+        kept = np.ones(len(poses), dtype=bool)
+        # Newest first: a keyframe is left out when a newer one close to it is drawn.
         for k in range(len(poses) - 1, -1, -1):
-            cx, cy = int(cells[k, 0]), int(cells[k, 1])
-            duplicate = False
-            for dx in (-1, 0, 1):
-                for dy in (-1, 0, 1):
-                    for j in taken.get((cx + dx, cy + dy), ()):
-                        near = np.hypot(poses[j, 0] - poses[k, 0], poses[j, 1] - poses[k, 1]) < spacing
-                        if (
-                            near
-                            and abs(float(wrap_angle(poses[j, 2] - poses[k, 2])))
-                            < self.config.keyframe_angle_rad
-                        ):
-                            duplicate = True
-            if not duplicate:
-                taken.setdefault((cx, cy), []).append(k)
-                keep.append(k)
-        return keep[::-1]
+            if kept[newer[starts[k] : starts[k + 1]]].any():
+                kept[k] = False
+        return [int(k) for k in np.flatnonzero(kept)]
 
     def local_map_disagrees(self) -> bool:
         """Whether the optimised graph moved the keyframes around the newest one (within the loop
