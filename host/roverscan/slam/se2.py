@@ -87,6 +87,16 @@ def exp_twist(twist: ArrayLike) -> FloatArray:
 def log_pose(pose: ArrayLike) -> FloatArray:
     """Inverse of :func:`exp_twist`: the twist that reaches ``pose`` in unit time."""
     pose = np.asarray(pose, dtype=np.float64)
+    if pose.shape == (3,):
+        # One pose (the front end's velocity, once per scan): scalar arithmetic.
+        x, y, yaw = pose.tolist()
+        turn = _wrap_scalar(yaw)
+        if abs(turn) < 1e-9:
+            sin_term, cos_term = 1.0 - turn * turn / 6.0, turn / 2.0
+        else:
+            sin_term, cos_term = math.sin(turn) / turn, (1.0 - math.cos(turn)) / turn
+        det = sin_term * sin_term + cos_term * cos_term
+        return np.array([(sin_term * x + cos_term * y) / det, (-cos_term * x + sin_term * y) / det, turn])
     w = wrap_angle(pose[..., 2])
     small = np.abs(w) < 1e-9
     w_safe = np.where(small, 1.0, w)
