@@ -92,11 +92,11 @@ def log_pose(pose: ArrayLike) -> FloatArray:
         x, y, yaw = pose.tolist()
         turn = _wrap_scalar(yaw)
         if abs(turn) < 1e-9:
-            sin_term, cos_term = 1.0 - turn * turn / 6.0, turn / 2.0
+            sine, cosine = 1.0 - turn * turn / 6.0, turn / 2.0
         else:
-            sin_term, cos_term = math.sin(turn) / turn, (1.0 - math.cos(turn)) / turn
-        det = sin_term * sin_term + cos_term * cos_term
-        return np.array([(sin_term * x + cos_term * y) / det, (-cos_term * x + sin_term * y) / det, turn])
+            sine, cosine = math.sin(turn) / turn, (1.0 - math.cos(turn)) / turn
+        norm = sine * sine + cosine * cosine
+        return np.array([(sine * x + cosine * y) / norm, (-cosine * x + sine * y) / norm, turn])
     w = wrap_angle(pose[..., 2])
     small = np.abs(w) < 1e-9
     w_safe = np.where(small, 1.0, w)
