@@ -22,6 +22,8 @@ FloatArray = NDArray[np.float64]
 
 # Sub-pixel precision of the polygon rasteriser (cv2.fillPoly shift): 1/16 cell.
 _POLY_SHIFT = 4
+# Rows of the grid whose probabilities are recomputed at a time (LogOddsGrid.refresh_probability).
+_PROBABILITY_ROWS = 64
 
 
 @dataclass
@@ -169,8 +171,17 @@ class LogOddsGrid:
 
     def refresh_probability(self) -> None:
         """Every cell's probability from its log-odds, and keep them in step again."""
-        # In double precision, as the compiled update computes a hit cell's probability.
-        self.probability = (1.0 / (1.0 + np.exp(-self.log_odds.astype(np.float64)))).astype(np.float32)
+        # In double precision, as the compiled update computes a hit cell's probability, into the
+        # grid's own array a block of rows at a time (whole-grid temporaries were ~20 MB each on
+        # the SICK logs' maps).
+        rows = self.log_odds.shape[0]
+        for first in range(0, rows, _PROBABILITY_ROWS):
+            block = self.log_odds[first : first + _PROBABILITY_ROWS].astype(np.float64)
+            np.negative(block, out=block)
+            np.exp(block, out=block)
+            block += 1.0
+            np.reciprocal(block, out=block)
+            self.probability[first : first + _PROBABILITY_ROWS] = block
         self._probability_deferred = False
 
     def update(self, sensor_xy: FloatArray, endpoints: FloatArray, free_endpoints: FloatArray) -> None:

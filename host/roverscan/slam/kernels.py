@@ -487,13 +487,67 @@ def _refine_point_to_line(
     return pairs
 
 
+def _nearest_in_sparse_cells(
+    points: FloatArray,
+    x: float,
+    y: float,
+    yaw: float,
+    map_points: FloatArray,
+    cell_ids: NDArray[np.int64],
+    cell_starts: NDArray[np.int64],
+    cell_order: NDArray[np.int64],
+    origin_x: float,
+    origin_y: float,
+    cell_size: float,
+    columns: int,
+    rows: int,
+    max_distance: float,
+    nearest: NDArray[np.int64],
+) -> None:
+    """:func:`_nearest_in_cells` over an index that lists only the occupied cells: their ids
+    (row · columns + column, sorted) in ``cell_ids``, the run of cell k in ``cell_order`` from
+    ``cell_starts[k]`` to ``cell_starts[k + 1]`` — found by binary search, so the index grows
+    with the points and not with their bounding box (a SICK submap's box holds ~10⁵ cells)."""
+    c = math.cos(yaw)
+    s = math.sin(yaw)
+    limit = max_distance * max_distance
+    occupied = cell_ids.shape[0]
+    for i in range(points.shape[0]):
+        wx = x + c * points[i, 0] - s * points[i, 1]
+        wy = y + s * points[i, 0] + c * points[i, 1]
+        col = math.floor((wx - origin_x) / cell_size)
+        row = math.floor((wy - origin_y) / cell_size)
+        best = -1
+        best_d2 = limit
+        for r in range(row - 1, row + 2):
+            if r < 0 or r >= rows:
+                continue
+            for q in range(col - 1, col + 2):
+                if q < 0 or q >= columns:
+                    continue
+                cell = r * columns + q
+                k = np.searchsorted(cell_ids, cell)
+                if k >= occupied or cell_ids[k] != cell:
+                    continue
+                for m in range(cell_starts[k], cell_starts[k + 1]):
+                    j = cell_order[m]
+                    dx = map_points[j, 0] - wx
+                    dy = map_points[j, 1] - wy
+                    d2 = dx * dx + dy * dy
+                    if d2 < best_d2:
+                        best_d2 = d2
+                        best = j
+        nearest[i] = best
+
+
 def _loop_icp(
     scan: FloatArray,
     weights: FloatArray,
     pose: FloatArray,
     map_points: FloatArray,
     map_normals: FloatArray,
-    cell_first: NDArray[np.int64],
+    cell_ids: NDArray[np.int64],
+    cell_starts: NDArray[np.int64],
     cell_order: NDArray[np.int64],
     origin_x: float,
     origin_y: float,
@@ -508,7 +562,7 @@ def _loop_icp(
 ) -> tuple[float, float]:
     """loops.Submap.refine in one compiled call: point-to-line ICP (Censi 2008) from ``pose``
     (updated in place), re-pairing every return with its nearest submap point each iteration
-    (``_nearest_in_cells``, cells of side ``cell_size`` ≥ every stage distance). One stage per
+    (``_nearest_in_sparse_cells``, cells of side ``cell_size`` ≥ every stage distance). One stage per
     entry of ``stage_distances`` (the pairing limit), each of at most ``stage_iterations``
     steps, ending early once a step is below ``convergence``. Each pair counts with its return's
     ``weights`` entry; the last iteration's weighted Hessian JᵀWJ goes into ``hessian``. Returns
@@ -519,13 +573,14 @@ def _loop_icp(
     for stage in range(stage_distances.shape[0]):
         limit = stage_distances[stage]
         for _ in range(stage_iterations):
-            _nearest_in_cells(
+            _nearest_in_sparse_cells(
                 scan,
                 pose[0],
                 pose[1],
                 pose[2],
                 map_points,
-                cell_first,
+                cell_ids,
+                cell_starts,
                 cell_order,
                 origin_x,
                 origin_y,
@@ -579,13 +634,14 @@ def _loop_icp(
             pose[2] = _wrap(pose[2] + step[2])
             if max(abs(step[0]), abs(step[1]), abs(step[2])) < convergence:
                 break
-    _nearest_in_cells(
+    _nearest_in_sparse_cells(
         scan,
         pose[0],
         pose[1],
         pose[2],
         map_points,
-        cell_first,
+        cell_ids,
+        cell_starts,
         cell_order,
         origin_x,
         origin_y,
@@ -686,6 +742,7 @@ if AVAILABLE:
     _nearest_in_cells = njit(cache=True, nogil=True)(_nearest_in_cells)
     _point_to_line_normal_equations = njit(cache=True, nogil=True)(_point_to_line_normal_equations)
     _refine_point_to_line = njit(cache=True, nogil=True)(_refine_point_to_line)
+    _nearest_in_sparse_cells = njit(cache=True, nogil=True)(_nearest_in_sparse_cells)
     _loop_icp = njit(cache=True, nogil=True)(_loop_icp)
     _point_image = njit(cache=True, nogil=True)(_point_image)
     _point_correlation = njit(cache=True, nogil=True)(_point_correlation)

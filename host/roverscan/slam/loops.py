@@ -366,15 +366,26 @@ def _normals(
 
 def _cell_index(
     points: FloatArray, cell_size: float
-) -> tuple[NDArray[np.int64], NDArray[np.int64], float, float, float, int, int]:
+) -> tuple[NDArray[np.int64], NDArray[np.int64], NDArray[np.int64], float, float, float, int, int]:
     """Points bucketed in square cells of side ``cell_size`` as the compiled nearest-point search
-    takes them (kernels.nearest_in_cells): first entry of each cell, point indices in cell order,
-    the cells' origin (x, y), cell size, columns and rows."""
+    takes them (kernels.nearest_in_sparse_cells): the occupied cells' ids (row · columns +
+    column, sorted), where each one's run starts, point indices in cell order, the cells' origin
+    (x, y), cell size, columns and rows."""
     origin = points.min(axis=0) - cell_size
     cells = np.floor((points - origin) / cell_size).astype(np.int64)
     columns = int(cells[:, 0].max()) + 2
     rows = int(cells[:, 1].max()) + 2
     flat = cells[:, 1] * columns + cells[:, 0]
     order = np.argsort(flat, kind="stable").astype(np.int64)
-    first = np.concatenate([[0], np.cumsum(np.bincount(flat, minlength=columns * rows))]).astype(np.int64)
-    return first, order, float(origin[0]), float(origin[1]), float(cell_size), columns, rows
+    ids, starts = np.unique(flat[order], return_index=True)
+    starts = np.append(starts, len(flat)).astype(np.int64)
+    return (
+        ids.astype(np.int64),
+        starts,
+        order,
+        float(origin[0]),
+        float(origin[1]),
+        float(cell_size),
+        columns,
+        rows,
+    )
