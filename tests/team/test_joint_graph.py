@@ -4,10 +4,12 @@ information from range and bearing."""
 from __future__ import annotations
 
 import math
+from types import SimpleNamespace
 
 import numpy as np
 
 from roverscan.slam.config import SlamConfig
+from roverscan.slam.se2 import PoseTrack
 from roverscan.team.joint_graph import (
     MATCH_CORRELATION_M,
     TRAJECTORY_SIGMA_SCALE,
@@ -15,6 +17,7 @@ from roverscan.team.joint_graph import (
     _independent_shares,
     _motion_information,
     _sighting_information,
+    _standstill_turns,
     position_only,
     well_constrained,
 )
@@ -95,3 +98,23 @@ def test_position_only_keeps_the_marginal_position_information() -> None:
     assert np.allclose(info[2], 0.0) and np.allclose(info[:, 2], 0.0)
     # What is left is the inverse of the position's marginal covariance.
     assert np.allclose(info[:2, :2], np.linalg.inv(covariance[:2, :2]))
+
+
+def test_a_slam_turn_while_the_wheels_stand_still_loosens_only_that_step() -> None:
+    stamps = np.arange(0.0, 4.0, 1.0)
+    # Odometry: still for two seconds, then turning 10 degrees in the last second.
+    odometry = np.array([[0.0, 0.0, 0.0], [0.0, 0.0, 0.0], [0.0, 0.0, 0.0], [0.0, 0.0, math.radians(10.0)]])
+    rover = SimpleNamespace(slam=SimpleNamespace(odometry_track=PoseTrack(stamps, odometry)))
+    # The SLAM: a 0.8 degree swing in the second step while the wheels stood still, then the turn.
+    slam = odometry.copy()
+    slam[2:, 2] += math.radians(0.8)
+    doubt = _standstill_turns(rover, stamps, slam)
+    assert np.allclose(doubt, [0.0, math.radians(0.8), 0.0])
+    config = SlamConfig()
+    stiff = np.linalg.inv(_motion_information(np.zeros(3), config))
+    loose = np.linalg.inv(_motion_information(np.zeros(3), config, heading_doubt_rad=float(doubt[1])))
+    assert math.isclose(loose[2, 2], stiff[2, 2] + doubt[1] ** 2)
+    assert np.allclose(loose[:2, :2], stiff[:2, :2])
+    # Without odometry nothing is doubted.
+    no_odometry = SimpleNamespace(slam=SimpleNamespace(odometry_track=None))
+    assert np.all(_standstill_turns(no_odometry, stamps, slam) == 0.0)

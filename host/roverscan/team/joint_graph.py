@@ -78,6 +78,12 @@ UWB_DEGENERACY_SCANS = 10
 # full σ the graph bent both trajectories to absorb the meeting's few-millimetre residuals
 # (academic-block r2 walls 2.9 → 4.1 cm). At 0.1 × σ it leaves them rigid unless scans disagree.
 TRAJECTORY_SIGMA_SCALE = 0.1
+# A rover standing still whose SLAM heading moves (another rover driving in its view swings it by
+# up to 1.4°) has that turn as an extra heading σ on the step: the odometry says it did not turn.
+# Cached maps of the current SLAM, seven scenarios (fifteen rovers): walls 3.40 -> 3.32 cm mean
+# (academic-block r2 4.04 -> 3.62, new-building x3 r1 3.41 -> 2.95 cm).
+STANDSTILL_TURN_RATE = math.radians(0.5)
+STANDSTILL_SPEED_MPS = 0.01
 # A scan whose position information is this much weaker in its worst direction than in its best
 # left the travel to the odometry (``SlamResult.degeneracy``).
 DEGENERATE_RATIO = 0.1
@@ -200,7 +206,9 @@ def keyframe_scans(rover: RoverMap) -> list[KeyframeScan]:
     return out
 
 
-def _motion_information(z: FloatArray, config: SlamConfig, degenerate: bool = False) -> FloatArray:
+def _motion_information(
+    z: FloatArray, config: SlamConfig, degenerate: bool = False, heading_doubt_rad: float = 0.0
+) -> FloatArray:
     """Information of the SLAM motion ``z`` between two consecutive nodes, from the SLAM back end's
     σ between keyframes (``keyframe_sigma_*``, × ``TRAJECTORY_SIGMA_SCALE``) as a random walk:
     nodes are denser than keyframes (every sighting adds one), so a step's variance is its share
@@ -209,7 +217,10 @@ def _motion_information(z: FloatArray, config: SlamConfig, degenerate: bool = Fa
 
     ``degenerate``: the scans of this step left the position along the travel unconstrained (the
     SLAM front end leaned on the odometry there), so along the travel the step carries the SLAM's
-    full keyframe σ, not its scaled-down share; across the travel the scans still fixed it."""
+    full keyframe σ, not its scaled-down share; across the travel the scans still fixed it.
+
+    ``heading_doubt_rad`` is added in quadrature to the heading σ, not scaled down: the SLAM turned
+    while the odometry says the rover stood still (``_standstill_turns``)."""
     distance = float(np.hypot(z[0], z[1]))
     turn = abs(float(z[2]))
     step_m, step_rad = config.keyframe_distance_m, config.keyframe_angle_rad
@@ -225,12 +236,31 @@ def _motion_information(z: FloatArray, config: SlamConfig, degenerate: bool = Fa
     )
     scale = TRAJECTORY_SIGMA_SCALE**2
     information = np.diag([1.0 / variance_t, 1.0 / variance_t, 1.0 / variance_r]) / scale
+    information[2, 2] = 1.0 / (variance_r * scale + heading_doubt_rad**2)
     if degenerate and distance > 1e-6:
         # The pose graph's error is written in the frame rotated by z's heading (posegraph module).
         c, s = math.cos(z[2]), math.sin(z[2])
         along = np.array([[c, s], [-s, c]]) @ (z[:2] / distance)
         information[:2, :2] -= (1.0 - scale) / (variance_t * scale) * np.outer(along, along)
     return information
+
+
+def _standstill_turns(rover: RoverMap, node_stamps: FloatArray, local: FloatArray) -> FloatArray:
+    """Per step between consecutive nodes: how far (rad) the SLAM turned where the wheel odometry
+    says the rover stood still (turning slower than ``STANDSTILL_TURN_RATE``, moving slower than
+    ``STANDSTILL_SPEED_MPS``), less the odometry's own turn; 0 elsewhere and without odometry."""
+    track = rover.slam.odometry_track
+    if track is None or len(node_stamps) < 2:
+        return np.zeros(max(len(node_stamps) - 1, 0))
+    odometry = track.at(node_stamps)
+    dt = np.maximum(np.diff(node_stamps), 1e-3)
+    odometry_turn = np.diff(np.unwrap(odometry[:, 2]))
+    odometry_travel = np.hypot(*np.diff(odometry[:, :2], axis=0).T)
+    still = (np.abs(odometry_turn) <= STANDSTILL_TURN_RATE * dt) & (
+        odometry_travel <= STANDSTILL_SPEED_MPS * dt
+    )
+    slam_turn = np.diff(np.unwrap(local[:, 2]))
+    return np.where(still, np.abs(slam_turn - odometry_turn), 0.0)
 
 
 def _degenerate_steps(rover: RoverMap, node_stamps: FloatArray) -> NDArray[np.bool_]:
@@ -340,9 +370,10 @@ def optimise_team(
         initial = compose(placements[rover.rover_id], local)
         nodes = np.array([graph.add_node(p) for p in initial], dtype=np.intp)
         degenerate = _degenerate_steps(rover, node_stamps)
+        doubt = _standstill_turns(rover, node_stamps, local)
         for k in range(len(nodes) - 1):
             z = relative(local[k], local[k + 1])
-            info = _motion_information(z, config, bool(degenerate[k]))
+            info = _motion_information(z, config, bool(degenerate[k]), float(doubt[k]))
             graph.add_edge(int(nodes[k]), int(nodes[k + 1]), z, info)
             kinds.append("trajectory")
         key_nodes = nodes[np.clip(np.searchsorted(node_stamps, key_stamps - NODE_MERGE_S), 0, len(nodes) - 1)]
