@@ -62,6 +62,18 @@ class SlamConfig(BaseModel):
         "odometry_when_turning de-skews with the odometry.",
     )
 
+    deskew_refit_rad: Positive | None = Field(
+        default=2e-3,
+        description="After a scan is matched, its motion during the revolution is estimated again "
+        "from the previous pose to the matched one (the SLAM velocity of the prediction is a scan "
+        "older); where that changes the turn over the revolution by more than this (2 mrad moves a "
+        "return 5 m away by 1 cm) or the travel by deskew_refit_m, the scan is de-skewed with it and "
+        "matched again on the finest level. None: de-skew once. Simulated worlds, seeds 1–3: loop "
+        "edges' error 1.44 cm / 0.26° → 1.22 cm / 0.12°, mean ATE 3.97 → 3.56 cm (docs/slam.md).",
+    )
+    deskew_refit_m: Positive = Field(
+        default=0.01, description="… or changes the travel over the revolution by more than this."
+    )
     # --- Gauss-Newton scan matching (Kohlbrecher et al. 2011, eq. 4–11) ---
     iterations_per_level: Annotated[int, Field(ge=1, le=50)] = Field(
         default=4, description="Gauss-Newton iterations on every level except the finest."

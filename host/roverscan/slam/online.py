@@ -39,6 +39,7 @@ from roverscan.slam.pipeline import (
     new_odometry_scale,
     odometry_information,
     refine_and_remember,
+    refit_motion,
     update_map,
 )
 from roverscan.slam.se2 import PoseTrack, compose, exp_twist, log_pose, relative, wrap_angle
@@ -138,6 +139,15 @@ class OnlineSlam:
             pose = match_with_prior(
                 self._levels, scan, scan_points, points, predicted, prior_information, config
             ).pose
+            twist = refit_motion(
+                self._poses[-1], pose, scan.stamp - self._stamps[-1], body_twist, scan.time_offsets, config
+            )
+            if twist is not None and k >= 2:
+                # 3a. De-skewed again with the newer motion, matched again on the finest level.
+                scan_points, points = deskewed_returns(scan, self._mount, config, track, twist, True)
+                pose = match_with_prior(
+                    self._levels[:1], scan, scan_points, points, predicted, prior_information, config, pose
+                ).pose
             # 3b. Point-to-line refinement against the last keyframes' returns.
             pose = refine_and_remember(
                 self._local_map, scan, scan_points, points, pose, config, raw_increment

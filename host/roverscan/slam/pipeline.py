@@ -295,13 +295,14 @@ def match_with_prior(
     predicted: FloatArray,
     prior_information: FloatArray | None,
     config: SlamConfig,
+    start: FloatArray | None = None,
 ) -> MatchResult:
-    """Scan-to-map matching from the prediction, with the odometry prior when it has information
-    (Hector eq. 4–11), far returns down-weighted."""
+    """Scan-to-map matching from the prediction (or from ``start``), with the odometry prior at
+    the prediction when it has information (Hector eq. 4–11), far returns down-weighted."""
     return match_scan(
         levels,
         points,
-        predicted,
+        predicted if start is None else start,
         predicted if prior_information is not None else None,
         prior_information,
         config.scan_residual_sigma,
@@ -313,6 +314,39 @@ def match_with_prior(
         config.max_step_rad,
         range_weights(scan.ranges[scan_points.beam_order], config.range_weight_m),
     )
+
+
+def refit_motion(
+    previous_pose: FloatArray,
+    matched_pose: FloatArray,
+    interval_s: float,
+    used_twist: FloatArray,
+    time_offsets: FloatArray,
+    config: SlamConfig,
+) -> FloatArray | None:
+    """The body twist from the previous scan's pose to this scan's matched one, when de-skewing
+    with it instead of ``used_twist`` (the velocity of the two poses before, a scan older) would
+    change the scan's turn over its revolution by more than ``deskew_refit_rad`` or its travel by
+    more than ``deskew_refit_m``; else None (also for scanners without per-sample times, and when
+    the SLAM velocity is never used to de-skew).
+
+    The scan's samples span [stamp, stamp + revolution] and the next scan starts where it ends, so
+    the newest motion estimate is a scan closer to the revolution's own than the prediction's.
+    """
+    if config.deskew_refit_rad is None or not config.deskew or config.deskew_source == "odometry":
+        return None
+    if interval_s <= 0 or len(time_offsets) == 0:
+        return None
+    span = float(np.max(time_offsets) - np.min(time_offsets))
+    if span <= 0:
+        return None
+    twist = log_pose(relative(previous_pose, matched_pose)) / interval_s
+    change = (twist - used_twist) * span
+    if abs(float(change[2])) > config.deskew_refit_rad or float(np.hypot(change[0], change[1])) > (
+        config.deskew_refit_m
+    ):
+        return twist
+    return None
 
 
 def new_local_point_map(config: SlamConfig, scanner_range_m: float) -> LocalPointMap | None:
@@ -439,6 +473,16 @@ def run_slam(
         pose = predicted
         if k > 0 and len(points) >= _MIN_POINTS_TO_MATCH:
             result = match_with_prior(levels, scan, scan_points, points, predicted, prior_information, config)
+            twist = refit_motion(
+                poses[k - 1], result.pose, stamps[k] - stamps[k - 1], body_twist, scan.time_offsets, config
+            )
+            if twist is not None and k >= 2:
+                # De-skewed again with the newer motion and matched on the finest level from there
+                # (the odometry de-skew of fast turns and of the first scans is kept as it is).
+                scan_points, points = deskewed_returns(scan, mount, config, track, twist, True)
+                result = match_with_prior(
+                    levels[:1], scan, scan_points, points, predicted, prior_information, config, result.pose
+                )
             # 4. Degeneracy of the scan's own information.
             min_information[k], degeneracy[k] = translation_constraint(result.scan_hessian)
             pose = refine_and_remember(
