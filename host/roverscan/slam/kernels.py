@@ -232,6 +232,32 @@ def _box_around(points: FloatArray, centre: FloatArray) -> tuple[FloatArray, Flo
     return lower, upper
 
 
+def _deskew_by_velocity(points: FloatArray, twist: FloatArray, time_offsets: FloatArray) -> FloatArray:
+    """deskew.deskew(points, deskew.motion_from_velocity(twist, time_offsets)) in one compiled
+    loop: return i (base_link at its own time) moved by the pose reached in time_offsets[i] under
+    the constant body twist (se2.exp_twist, the same arithmetic) into base_link at the stamp."""
+    count = points.shape[0]
+    moved = np.empty((count, 2))
+    for i in range(count):
+        vx = time_offsets[i] * twist[0]
+        vy = time_offsets[i] * twist[1]
+        w = time_offsets[i] * twist[2]
+        if abs(w) < 1e-9:
+            sin_term = 1.0 - w * w / 6.0
+            cos_term = w / 2.0
+        else:
+            sin_term = math.sin(w) / w
+            cos_term = (1.0 - math.cos(w)) / w
+        x = sin_term * vx - cos_term * vy
+        y = cos_term * vx + sin_term * vy
+        heading = _wrap(w)
+        c = math.cos(heading)
+        s = math.sin(heading)
+        moved[i, 0] = x + c * points[i, 0] - s * points[i, 1]
+        moved[i, 1] = y + s * points[i, 0] + c * points[i, 1]
+    return moved
+
+
 def _fan_outline(
     sensor_x: float,
     sensor_y: float,
@@ -737,6 +763,7 @@ if AVAILABLE:
     _gauss_newton_level = njit(cache=True, nogil=True)(_gauss_newton_level)
     _update_cells = njit(cache=True, nogil=True)(_update_cells)
     _fan_outline = njit(cache=True, nogil=True)(_fan_outline)
+    _deskew_by_velocity = njit(cache=True, nogil=True)(_deskew_by_velocity)
     _box_around = njit(cache=True, nogil=True)(_box_around)
     _fan_cells = njit(cache=True, nogil=True)(_fan_cells)
     _nearest_in_cells = njit(cache=True, nogil=True)(_nearest_in_cells)
@@ -749,6 +776,7 @@ if AVAILABLE:
 hessian_kernel = _hessian
 update_cells = _update_cells
 fan_outline = _fan_outline
+deskew_by_velocity = _deskew_by_velocity
 box_around = _box_around
 fan_cells = _fan_cells
 gauss_newton_level = _gauss_newton_level

@@ -281,9 +281,12 @@ def deskewed_returns(
                 use_odometry = last > first and turn >= config.deskew_turn_rate_rad_s * (last - first)
         if track is not None and use_odometry:
             motion = motion_from_odometry(track, scan.stamp, offsets)
-        if motion is None:
-            motion = motion_from_velocity(body_twist, offsets)
-        points = deskew(points, motion)
+        if motion is not None:
+            points = deskew(points, motion)
+        elif kernels.AVAILABLE:  # the same arithmetic in one compiled loop
+            points = kernels.deskew_by_velocity(points, np.asarray(body_twist, dtype=np.float64), offsets)
+        else:
+            points = deskew(points, motion_from_velocity(body_twist, offsets))
     return scan_points, points
 
 
