@@ -69,7 +69,7 @@ class SlamConfig(BaseModel):
         "older); where that changes the turn over the revolution by more than this (2 mrad moves a "
         "return 5 m away by 1 cm) or the travel by deskew_refit_m, the scan is de-skewed with it and "
         "matched again on the finest level. None: de-skew once. Simulated worlds, seeds 1–3: loop "
-        "edges' error 1.44 cm / 0.26° → 1.22 cm / 0.12°, mean ATE 3.97 → 3.56 cm (docs/slam.md).",
+        "edges' error 1.44 cm / 0.26° → 1.09 cm / 0.11°, mean ATE 3.97 → 3.57 cm (docs/slam.md).",
     )
     deskew_refit_m: Positive = Field(
         default=0.01, description="… or changes the travel over the revolution by more than this."
