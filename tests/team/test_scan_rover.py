@@ -5,7 +5,7 @@ from __future__ import annotations
 import math
 
 import pytest
-from conftest import cast_scan
+from team_scans import cast_scan
 
 from roverscan.config.rover import BodyConfig, Mount
 from roverscan.team.scan_rover import ScanRoverDetector, fit_circle_centre
