@@ -184,7 +184,7 @@ class LiveView:
             if not scans:
                 window.slam.add_odometry(odometry)
                 continue
-            started = time.process_time()
+            started = time.thread_time()
             window.slam.add_odometry(odometry)
             for scan in scans:
                 try:
@@ -194,7 +194,7 @@ class LiveView:
                     continue
                 window.new_scans += 1
                 matched += 1
-            self.map_seconds += time.process_time() - started
+            self.map_seconds += time.thread_time() - started
         self.scans_matched += matched
         return matched
 
@@ -210,9 +210,9 @@ class LiveView:
             with self._lock:
                 horizontal = list(window.horizontal)
                 vertical = list(window.vertical)
-            started = time.process_time()
+            started = time.thread_time()
             self._publish_map(rover_id, window.slam, horizontal, vertical)
-            self.map_seconds += time.process_time() - started
+            self.map_seconds += time.thread_time() - started
             made += 1
         self.maps_published += made
         return made
