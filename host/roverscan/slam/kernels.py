@@ -258,6 +258,20 @@ def _deskew_by_velocity(points: FloatArray, twist: FloatArray, time_offsets: Flo
     return moved
 
 
+def _facing_returns(points: FloatArray, direction_x: float, direction_y: float, max_sine: float) -> int:
+    """pipeline.facing_returns in one compiled loop: the returns whose tangent (from the neighbours
+    either side, 1 µm to 0.5 m long) makes a sine below ``max_sine`` with the direction."""
+    count = 0
+    for i in range(1, points.shape[0] - 1):
+        tx = points[i + 1, 0] - points[i - 1, 0]
+        ty = points[i + 1, 1] - points[i - 1, 1]
+        length = math.hypot(tx, ty)
+        if length > 1e-6 and length < 0.5:
+            if abs(tx * direction_x + ty * direction_y) / max(length, 1e-9) < max_sine:
+                count += 1
+    return count
+
+
 def _fan_outline(
     sensor_x: float,
     sensor_y: float,
@@ -763,6 +777,7 @@ if AVAILABLE:
     _gauss_newton_level = njit(cache=True, nogil=True)(_gauss_newton_level)
     _update_cells = njit(cache=True, nogil=True)(_update_cells)
     _fan_outline = njit(cache=True, nogil=True)(_fan_outline)
+    _facing_returns = njit(cache=True, nogil=True)(_facing_returns)
     _deskew_by_velocity = njit(cache=True, nogil=True)(_deskew_by_velocity)
     _box_around = njit(cache=True, nogil=True)(_box_around)
     _fan_cells = njit(cache=True, nogil=True)(_fan_cells)
@@ -776,6 +791,7 @@ if AVAILABLE:
 hessian_kernel = _hessian
 update_cells = _update_cells
 fan_outline = _fan_outline
+facing_returns = _facing_returns
 deskew_by_velocity = _deskew_by_velocity
 box_around = _box_around
 fan_cells = _fan_cells

@@ -144,7 +144,9 @@ class OnlineSlam:
             )
             if twist is not None and k >= 2:
                 # 3a. De-skewed again with the newer motion, matched again on the finest level.
-                scan_points, points = deskewed_returns(scan, self._mount, config, track, twist, True)
+                scan_points, points = deskewed_returns(
+                    scan, self._mount, config, track, twist, True, scan_points
+                )
                 pose = match_with_prior(
                     self._levels[:1], scan, scan_points, points, predicted, prior_information, config, pose
                 ).pose

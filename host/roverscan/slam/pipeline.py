@@ -190,6 +190,15 @@ def facing_returns(points: FloatArray, direction: FloatArray, max_angle_rad: flo
     along the direction; walls parallel to it do not."""
     if len(points) < 3:
         return 0
+    if kernels.AVAILABLE:  # the same arithmetic in one compiled loop
+        return int(
+            kernels.facing_returns(
+                np.ascontiguousarray(points, dtype=np.float64),
+                float(direction[0]),
+                float(direction[1]),
+                float(np.sin(max_angle_rad)),
+            )
+        )
     tangent = points[2:] - points[:-2]
     length = np.hypot(tangent[:, 0], tangent[:, 1])
     on_a_surface = (length > 1e-6) & (length < 0.5)  # neighbours 0.5 m apart are an edge, not a surface
@@ -259,14 +268,17 @@ def deskewed_returns(
     track: PoseTrack | None,
     body_twist: FloatArray,
     velocity_known: bool = True,
+    scan_points: ScanPoints | None = None,
 ) -> tuple[ScanPoints, FloatArray]:
     """A scan's usable returns in base_link, moved to the scan's stamp by the motion during the
     revolution: from the odometry, or from the SLAM's own constant velocity ``body_twist``, or
     (``odometry_when_turning``) from the odometry only where it turns fast — the SLAM velocity of
     the last two poses misses the first scans of a turn in place, which cost the corridor's map
     ~4° of heading. Before the SLAM has two poses (``velocity_known`` False) the odometry is used
-    whatever the source, since there is no velocity yet."""
-    scan_points = scan_to_base(scan, mount, config.min_range_m, min(config.max_range_m, scan.range_max))
+    whatever the source, since there is no velocity yet. ``scan_points``: the scan's returns in
+    base_link from an earlier call (a scan de-skewed again), else taken from the scan."""
+    if scan_points is None:
+        scan_points = scan_to_base(scan, mount, config.min_range_m, min(config.max_range_m, scan.range_max))
     points = scan_points.points
     # A scanner without per-sample times (CARMEN logs: offsets all 0) needs no de-skew.
     if config.deskew and len(points) and np.any(scan.time_offsets):
@@ -482,7 +494,7 @@ def run_slam(
             if twist is not None and k >= 2:
                 # De-skewed again with the newer motion and matched on the finest level from there
                 # (the odometry de-skew of fast turns and of the first scans is kept as it is).
-                scan_points, points = deskewed_returns(scan, mount, config, track, twist, True)
+                scan_points, points = deskewed_returns(scan, mount, config, track, twist, True, scan_points)
                 result = match_with_prior(
                     levels[:1], scan, scan_points, points, predicted, prior_information, config, result.pose
                 )
