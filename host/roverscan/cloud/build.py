@@ -76,6 +76,9 @@ class Cloud:
     # (N, 3) mean unit vector from each point towards the lidar that measured it (the side a
     # surface was seen from), or None when not known.
     view: FloatArray | None = None
+    # (N,) the mean datasheet range σ (LidarSpec) of the samples behind each point, or None when
+    # not known: 0.5 mm for a surface the lidar measured from near, 1 % of the range beyond.
+    range_sigma_m: FloatArray | None = None
 
     def __post_init__(self) -> None:
         if self.points.ndim != 2 or self.points.shape[1] != 3:
@@ -85,6 +88,8 @@ class Cloud:
         if self.view is not None and self.view.shape != self.points.shape:
             # The points were replaced (``dataclasses.replace``) without their view vectors.
             self.view = None
+        if self.range_sigma_m is not None and self.range_sigma_m.shape != (len(self.points),):
+            self.range_sigma_m = None
 
     def __len__(self) -> int:
         return len(self.points)
@@ -108,6 +113,7 @@ class Cloud:
             self.voxel_m,
             int(self.sample_counts[mask].sum()),
             None if self.view is None else self.view[mask],
+            None if self.range_sigma_m is None else self.range_sigma_m[mask],
         )
 
     @property
@@ -230,21 +236,24 @@ def build_cloud(
     raw_samples = len(in_map)
     origins = lidar_to_base(np.concatenate(h_origins + v_origins), rover.horizontal_lidar.mount)
     origins = base_to_map(origins[has_pose], poses[has_pose])
+    sigmas = sigmas[has_pose]
     if best_of_cell_m > 0:
         precise = PRECISE_SIGMA_FACTOR * max(
             rover.horizontal_lidar.spec.near_sigma_m, rover.vertical_lidar.spec.near_sigma_m
         )
-        best = best_measurements(in_map, origins, sigmas[has_pose], precise, best_of_cell_m)
-        in_map, source, origins = in_map[best], source[best], origins[best]
+        best = best_measurements(in_map, origins, sigmas, precise, best_of_cell_m)
+        in_map, source, origins, sigmas = in_map[best], source[best], origins[best], sigmas[best]
     towards = origins - in_map
     towards /= np.maximum(np.linalg.norm(towards, axis=1), 1e-9)[:, None]
     if progress:
         progress(label, 0.75)
     if voxel_m > 0:
-        pts, src, counts, view = voxel_downsample_with_values(in_map, source, voxel_m, towards)
-        cloud = Cloud(pts, src, counts, voxel_m, raw_samples, view)
+        pts, src, counts, values = voxel_downsample_with_values(
+            in_map, source, voxel_m, np.column_stack([towards, sigmas])
+        )
+        cloud = Cloud(pts, src, counts, voxel_m, raw_samples, values[:, :3], values[:, 3])
     else:
-        cloud = Cloud(in_map, source, np.ones(len(in_map), np.int64), 0.0, raw_samples, towards)
+        cloud = Cloud(in_map, source, np.ones(len(in_map), np.int64), 0.0, raw_samples, towards, sigmas)
     if progress:
         progress(label, 1.0)
     return cloud
@@ -264,12 +273,21 @@ def merge_clouds(clouds: Sequence[Cloud], voxel_m: float | None = None) -> Cloud
     raw = sum(c.raw_samples for c in clouds)
     views = [c.view for c in clouds]
     view = None if any(v is None for v in views) else np.concatenate([v for v in views if v is not None])
+    sigma_parts = [c.range_sigma_m for c in clouds]
+    sigma = (
+        None
+        if any(s is None for s in sigma_parts)
+        else np.concatenate([s for s in sigma_parts if s is not None])
+    )
     if voxel <= 0 or len(points) == 0:
-        return Cloud(points, source, counts, 0.0, raw, view)
-    if view is not None:
-        merged, src, merged_counts, view = voxel_downsample_with_values(
-            points, source, voxel, view, weights=counts
-        )
-    else:
+        return Cloud(points, source, counts, 0.0, raw, view, sigma)
+    values = [v for v in (view, None if sigma is None else sigma[:, None]) if v is not None]
+    if not values:
         merged, src, merged_counts = voxel_downsample(points, source, voxel, weights=counts)
-    return Cloud(merged, src, merged_counts, voxel, raw, view)
+        return Cloud(merged, src, merged_counts, voxel, raw)
+    merged, src, merged_counts, means = voxel_downsample_with_values(
+        points, source, voxel, np.hstack(values), weights=counts
+    )
+    merged_view = means[:, :3] if view is not None else None
+    merged_sigma = means[:, -1] if sigma is not None else None
+    return Cloud(merged, src, merged_counts, voxel, raw, merged_view, merged_sigma)

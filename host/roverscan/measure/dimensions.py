@@ -7,12 +7,24 @@
 - Along each family's direction the outermost pair of opposing, parallel walls with enough
   support is taken (small planes such as pillar faces, window reveals and door jambs are ignored
   by a minimum inlier count and extent); their distance is measured between the planes.
+- With the rover's path: a pair the path runs beyond does not bound the survey. Its end walls may
+  be walls the vertical lidar never swept (the rover drove at them head on and stopped), seen as
+  one row of horizontal-lidar returns: the plumb planes fitted to such rows
+  (``Plane.horizontal_row``) then join the family, and a pair that bounds the path is measured.
 - The longer of the two distances is ``length``, the shorter ``width``. When only one family has
   a pair, it is ``width`` if the walls of that family run further than the distance (a
   corridor's side walls), else ``length``.
 
-Distances between two nearly parallel planes are the mean of each centroid's distance to the
-other plane, which is exact for parallel planes and symmetric otherwise.
+The distance between two opposing walls is the mean of each centroid's distance to the other
+plane (exact for parallel planes, symmetric otherwise) while both planes' own normals lie within
+``max_own_tilt_deg`` of their family's direction. A wall fitted further off than that (a room
+face seen only from 4–8 m over a few metres: 2.8° over 3.8 m, 4.7 cm on the room's length) is
+taken instead with the family's normal: each wall is then the least-squares plane through its
+points with that normal, through its centroid, and the distance is the centroids' along the
+family's direction (the family's direction comes from all the walls, weighted by support).
+Long, precise walls keep their own normals: in a map bent by a fraction of a degree, the
+family's mean direction would put the tilt times the centroids' offset along the wall on a
+corridor's width (−0.1 → −2.6 cm measured).
 """
 
 from __future__ import annotations
@@ -81,6 +93,23 @@ def plane_distance(a: Plane, b: Plane) -> float:
     )
 
 
+def distance_along(a: Plane, b: Plane, direction: np.ndarray) -> float:
+    """Distance between two opposing walls, each taken with the normal ``direction`` (unit,
+    horizontal): the least-squares plane with that normal through a wall's points passes through
+    its centroid, so the distance is that of the centroids along ``direction``."""
+    return abs(float((b.centroid - a.centroid) @ direction))
+
+
+def wall_pair_distance(a: Plane, b: Plane, direction: np.ndarray, max_own_tilt_deg: float = 1.0) -> float:
+    """Distance between two opposing walls of the family with normal ``direction``: plane to plane
+    with their own normals (``plane_distance``) when both lie within ``max_own_tilt_deg`` of it,
+    else with the family's normal (``distance_along``); see the module text."""
+    cos_limit = math.cos(math.radians(max_own_tilt_deg))
+    if min(abs(float(a.normal @ direction)), abs(float(b.normal @ direction))) >= cos_limit:
+        return plane_distance(a, b)
+    return distance_along(a, b, direction)
+
+
 def _supported_walls(walls: list[Plane], params: MeasureParams) -> list[Plane]:
     if not walls:
         return []
@@ -97,6 +126,27 @@ def _supported_walls(walls: list[Plane], params: MeasureParams) -> list[Plane]:
     ]
 
 
+def _row_walls(walls: list[Plane], best: list[Plane], params: MeasureParams) -> list[Plane]:
+    """Plumb planes through horizontal-lidar rows that may bound the survey: long enough, and no
+    rougher than a bounding wall may be (``_supported_walls``' rms rule)."""
+    if not best:
+        return []
+    reference = max(best, key=lambda w: len(w.inliers))
+    max_rms = params.max_wall_rms_factor * reference.rms_m + params.wall_rms_allowance_m
+    return [
+        w
+        for w in walls
+        if w.horizontal_row and w.size_m[0] >= params.min_wall_length_m and w.rms_m <= max_rms
+    ]
+
+
+def _in_family(wall: Plane, family: _Family, params: MeasureParams) -> bool:
+    angle = math.atan2(wall.normal[1], wall.normal[0])
+    fam_angle = math.atan2(family.direction[1], family.direction[0])
+    off = (angle - fam_angle + math.pi / 2) % math.pi - math.pi / 2  # fold modulo 180°
+    return abs(off) <= math.radians(params.family_tolerance_deg)
+
+
 def wall_families(walls: list[Plane], params: MeasureParams | None = None) -> tuple[_Family, _Family]:
     """The two orthogonal wall directions, from the support-weighted mean of the normals' angles mod 90°."""
     params = params or MeasureParams()
@@ -107,12 +157,9 @@ def wall_families(walls: list[Plane], params: MeasureParams | None = None) -> tu
         _Family(np.array([math.cos(phi), math.sin(phi), 0.0])),
         _Family(np.array([-math.sin(phi), math.cos(phi), 0.0])),
     )
-    tol = math.radians(params.family_tolerance_deg)
-    for wall, angle in zip(walls, angles, strict=True):
+    for wall in walls:
         for fam in families:
-            fam_angle = math.atan2(fam.direction[1], fam.direction[0])
-            off = (angle - fam_angle + math.pi / 2) % math.pi - math.pi / 2  # fold modulo 180°
-            if abs(off) <= tol:
+            if _in_family(wall, fam, params):
                 fam.walls.append(wall)
     return families
 
@@ -157,7 +204,7 @@ def _outermost_pair(family: _Family, params: MeasureParams) -> tuple[Plane, Plan
 
     Each end is the outermost wall together with the parallel planes of its surface
     (``_outer_group``), placed at their support-weighted mean; the distance is that of the two
-    ends' best-supported planes (``plane_distance``), corrected by the groups' mean offsets.
+    ends' best-supported planes (``wall_pair_distance``), corrected by the groups' mean offsets.
     """
     if len(family.walls) < 2:
         return None
@@ -168,15 +215,30 @@ def _outermost_pair(family: _Family, params: MeasureParams) -> tuple[Plane, Plan
     hi_group = _outer_group(family, family.walls[int(np.argmax(positions))], +1.0, params)
     lo, lo_shift = _group_position(lo_group, family.direction)
     hi, hi_shift = _group_position(hi_group, family.direction)
-    return lo, hi, plane_distance(lo, hi) + hi_shift - lo_shift
+    return lo, hi, wall_pair_distance(lo, hi, family.direction) + hi_shift - lo_shift
+
+
+def _path_beyond(
+    pair: tuple[Plane, Plane, float] | None, family: _Family, path_xy: np.ndarray | None
+) -> float:
+    """How far (m) the rover's path runs beyond a pair of walls along the family's direction
+    (negative: it stays between them; 0 without a pair or a path)."""
+    if pair is None or path_xy is None or not len(path_xy):
+        return 0.0
+    lo, hi, _ = pair
+    along = np.asarray(path_xy, dtype=np.float64) @ family.direction[:2]
+    ends = sorted((float(lo.centroid @ family.direction), float(hi.centroid @ family.direction)))
+    return max(ends[0] - float(along.min()), float(along.max()) - ends[1])
 
 
 def _pair_method(lo: Plane, hi: Plane, direction: np.ndarray) -> str:
     bearing = round(math.degrees(math.atan2(direction[1], direction[0])), 1) % 180.0
+    rows = sum(w.horizontal_row for w in (lo, hi))
+    seen = f"; {rows} of them a plumb plane through the horizontal lidar's row" if rows else ""
     return (
         f"plane-to-plane distance between the outermost parallel walls along {bearing:.1f}° "
         f"({len(lo.inliers)} and {len(hi.inliers)} inliers, "
-        f"rms {lo.rms_m * 1000:.1f} / {hi.rms_m * 1000:.1f} mm)"
+        f"rms {lo.rms_m * 1000:.1f} / {hi.rms_m * 1000:.1f} mm{seen})"
     )
 
 
@@ -206,7 +268,9 @@ def measure_space(
     else:
         missing["height"] = segmentation.reason or "floor or ceiling plane not found"
 
-    walls = _supported_walls(segmentation.of_kind(PlaneKind.WALL), params)
+    all_walls = segmentation.of_kind(PlaneKind.WALL)
+    walls = _supported_walls(all_walls, params)
+    rows = _row_walls(all_walls, walls, params)
     if len(walls) < 2:
         reason = f"{len(walls)} wall plane(s) with enough support, two opposing ones are needed"
         missing.update(length=reason, width=reason)
@@ -216,20 +280,24 @@ def measure_space(
     unbounded: list[str] = []
     for family in wall_families(walls, params):
         pair = _outermost_pair(family, params)
+        beyond = _path_beyond(pair, family, path_xy)
+        family_rows = [w for w in rows if _in_family(w, family, params)]
+        if (pair is None or beyond > params.path_margin_m) and family_rows and path_xy is not None:
+            # The walls the path runs up to may be rows of the horizontal lidar alone.
+            with_rows = _Family(family.direction, family.walls + family_rows)
+            row_pair = _outermost_pair(with_rows, params)
+            if row_pair is not None and _path_beyond(row_pair, with_rows, path_xy) <= params.path_margin_m:
+                family, pair, beyond = with_rows, row_pair, 0.0
         if pair is None:
             continue
         lo, hi, distance = pair
-        if path_xy is not None and len(path_xy):
-            along = np.asarray(path_xy, dtype=np.float64) @ family.direction[:2]
-            ends = sorted((float(lo.centroid @ family.direction), float(hi.centroid @ family.direction)))
-            beyond = max(ends[0] - float(along.min()), float(along.max()) - ends[1])
-            if beyond > params.path_margin_m:
-                bearing = math.degrees(math.atan2(family.direction[1], family.direction[0])) % 180.0
-                unbounded.append(
-                    f"the rover's path runs {beyond:.2f} m beyond the outermost wall planes along "
-                    f"{bearing:.1f}° (end walls seen by the horizontal lidar only, not as planes)"
-                )
-                continue
+        if beyond > params.path_margin_m:
+            bearing = math.degrees(math.atan2(family.direction[1], family.direction[0])) % 180.0
+            unbounded.append(
+                f"the rover's path runs {beyond:.2f} m beyond the outermost wall planes along "
+                f"{bearing:.1f}° (end walls seen by the horizontal lidar only, not as planes)"
+            )
+            continue
         run = max(w.size_m[0] for w in family.walls)
         spans.append((distance, _pair_method(lo, hi, family.direction), run))
     if len(spans) == 2:

@@ -15,6 +15,11 @@ The steps (the seed segments with RANSAC in MATLAB; this is its reproducible for
    large one) or other; near-vertical planes are walls; the rest are other. Walls are refitted
    plumb (normal in the x–y plane) unless ``plumb_walls`` is off: the SLAM frame is level, and
    the vertical prior removes the tilt a plane fitted to a few vertical scan lines can pick up.
+5. Rows: a wall the vertical lidar never swept (an end wall the rover drove at head on and
+   stopped in front of) is one row of horizontal-lidar returns at the scanner's height. The
+   returns no plane took and that were measured from near (datasheet σ, ``Cloud.range_sigma_m``)
+   are searched for straight rows by 2D RANSAC; each row of at least a metre becomes a plumb
+   wall plane (``Plane.horizontal_row``).
 
 A plane is stored as a unit normal n and an offset d with n · p = d for points p on it; floor and
 ceiling normals point up (+z).
@@ -78,6 +83,23 @@ class SegmentationParams:
     split_by_view: bool = True
     split_min_share: float = 0.2
     split_min_sigma_m: float = 0.01  # only planes this noisy (robust σ of their points) are split
+    # Walls seen by the horizontal lidar alone (one row of returns at the scanner's height: an end
+    # wall the rover approaches head on and never turns in front of) are fitted as plumb planes to
+    # their row: a line of at least this many points and this length, with gaps below row_gap_m.
+    row_walls: bool = True
+    # Only returns measured from near (the cloud's mean datasheet σ per point, ``Cloud.range_sigma_m``)
+    # form rows: a wall the rover drove up to; walls seen only from far through doors are a scatter.
+    max_row_sigma_m: float = 0.005
+    row_distance_m: float = 0.01  # 2D RANSAC inlier distance of a row hypothesis
+    row_iterations: int = 400
+    min_row_points: int = 40
+    min_row_length_m: float = 1.0
+    row_gap_m: float = 0.25
+    # A row is the surface only when it holds this share of the returns within row_scatter_m of
+    # it: a thin strip through the thick scatter of a wall seen from far (σ 1 % of range) is not.
+    min_row_share: float = 0.6
+    row_scatter_m: float = 0.1
+    max_row_failures: int = 8
     seed: int = 0
 
 
@@ -93,6 +115,8 @@ class Plane:
     axes: FloatArray  # (2, 3): in-plane unit axes u, v (for walls: along the wall, up)
     extent: FloatArray  # (4,): u_min, u_max, v_min, v_max of the inliers, metres
     rms_m: float
+    # Fitted to the horizontal lidar's row alone (taken plumb): its extent up the wall is one row.
+    horizontal_row: bool = False
 
     @property
     def size_m(self) -> tuple[float, float]:
@@ -114,6 +138,7 @@ class Plane:
             "size_m": [round(u, 3), round(v, 3)],
             "centroid_m": [round(float(c), 3) for c in self.centroid],
             "rms_m": round(self.rms_m, 4),
+            **({"seen_by": "horizontal lidar row"} if self.horizontal_row else {}),
         }
 
 
@@ -267,6 +292,7 @@ class _Fragment:
     offset: float
     fit: IndexArray  # points the least-squares fit uses
     members: IndexArray  # every point labelled with this plane
+    horizontal_row: bool = False  # a plumb plane through one row of horizontal-lidar returns
 
 
 def _extract(
@@ -275,6 +301,7 @@ def _extract(
     progress: ProgressCallback | None,
     may_hypothesise: NDArray[np.bool_],
 ) -> list[_Fragment]:
+    """Iterative RANSAC with connected patches and refinement (steps 1–3 of the module text)."""
     n = len(points)
     rng = np.random.default_rng(params.seed)
     import open3d as o3d
@@ -320,6 +347,91 @@ def _extract(
         pool = pool[keep[pool]]
         if progress:
             progress("segmentation", 0.9 * (1.0 - len(pool) / n))
+    return fragments
+
+
+def _line_hypotheses(xy: FloatArray, count: int, rng: np.random.Generator) -> tuple[FloatArray, FloatArray]:
+    """``count`` 2D lines through random pairs of points: unit normals (count, 2) and offsets (count,)."""
+    i, j = rng.integers(0, len(xy), (2, count))
+    direction = xy[j] - xy[i]
+    length = np.hypot(direction[:, 0], direction[:, 1])
+    ok = length > 1e-6
+    normals = np.column_stack([-direction[ok, 1], direction[ok, 0]]) / length[ok, None]
+    return normals, np.einsum("ij,ij->i", normals, xy[i[ok]])
+
+
+def _row_walls(
+    points: FloatArray, candidates: IndexArray, params: SegmentationParams, rng: np.random.Generator
+) -> list[_Fragment]:
+    """Plumb wall planes through rows of horizontal-lidar returns that no plane took.
+
+    A wall the vertical lidar never swept (the rover drives at it head on and stops) is one row
+    of returns at the scanner's height: a line in x–y. Lines are found by 2D RANSAC
+    (``row_distance_m``), refitted by least squares with a band of three robust σ (5 mm to 3 cm),
+    and cut where the row has gaps of ``row_gap_m``; the longest run of at least
+    ``min_row_length_m`` and ``min_row_points`` becomes a wall, a vertical plane through the line,
+    when it holds ``min_row_share`` of the returns within ``row_scatter_m`` of the line along the
+    run: a wall seen from near is a thin row, one seen only from far (σ several centimetres) a
+    scatter in which RANSAC also finds thin, dense strips that are no surface. The search ends
+    after ``max_row_failures`` lines in a row without such a run.
+    """
+    pool = candidates
+    fragments: list[_Fragment] = []
+    failures = 0
+    while len(pool) >= params.min_row_points and failures < params.max_row_failures:
+        xy = points[pool, :2]
+        sample = (
+            xy
+            if len(xy) <= params.ransac_sample_points
+            else xy[rng.choice(len(xy), params.ransac_sample_points, replace=False)]
+        )
+        normals, offsets = _line_hypotheses(sample, params.row_iterations, rng)
+        if len(normals) == 0:
+            break
+        support = np.count_nonzero(np.abs(sample @ normals.T - offsets) < params.row_distance_m, axis=0)
+        best = int(np.argmax(support))
+        normal2, offset = normals[best], float(offsets[best])
+        band = params.row_distance_m
+        for _ in range(3):
+            near = np.abs(xy @ normal2 - offset) < band
+            if np.count_nonzero(near) < 3:
+                break
+            normal3, offset, _ = fit_plane(points[pool[near]], plumb=True)
+            normal2 = normal3[:2]
+            residual = np.abs(xy @ normal2 - offset)
+            sigma = 1.4826 * float(np.median(residual[near]))
+            band = float(np.clip(3.0 * sigma, params.min_band_m, 3.0 * params.row_distance_m))
+        on_line = np.flatnonzero(np.abs(xy @ normal2 - offset) < band)
+        u = xy[on_line] @ np.array([-normal2[1], normal2[0]])
+        order = np.argsort(u)
+        breaks = np.flatnonzero(np.diff(u[order]) > params.row_gap_m) + 1
+        runs = np.split(order, breaks)
+        longest = max(runs, key=lambda r: float(u[r].max() - u[r].min()) if len(r) else 0.0)
+        run_length = float(u[longest].max() - u[longest].min()) if len(longest) else 0.0
+        taken = np.zeros(len(pool), dtype=bool)
+        share = 0.0
+        if len(longest):
+            all_u = xy @ np.array([-normal2[1], normal2[0]])
+            scatter = (np.abs(xy @ normal2 - offset) < max(params.row_scatter_m, band)) & (
+                (all_u >= u[longest].min()) & (all_u <= u[longest].max())
+            )
+            share = len(longest) / max(int(np.count_nonzero(scatter)), 1)
+        if (
+            len(longest) >= params.min_row_points
+            and run_length >= params.min_row_length_m
+            and share >= params.min_row_share
+        ):
+            failures = 0
+            members = pool[on_line[longest]]
+            normal = np.array([normal2[0], normal2[1], 0.0])
+            fragments.append(
+                _Fragment(normal, float(points[members].mean(axis=0) @ normal), members, members, True)
+            )
+            taken[on_line[longest]] = True
+        else:
+            failures += 1
+            taken[on_line] = True  # a scatter of returns along a line, not a wall: no more hypotheses
+        pool = pool[~taken]
     return fragments
 
 
@@ -410,7 +522,10 @@ def _refit_unambiguous(
     Where two planes meet (floor and wall, wall and pillar side), the plane extracted first takes
     the other one's points within its inlier band, all on one side of it; that would pull it
     off by a millimetre or more. Points inside the bands of two planes are left out of both fits,
-    which removes the bias symmetrically.
+    which removes the bias symmetrically. Planes through horizontal-lidar rows keep their own
+    fit and take no part: a row in line with a wall plane (returns beyond the patches the wall
+    took) would otherwise take the wall's own points out of its fit (corridor width +0.01 →
+    −2.73 cm, new building, seed 7).
     """
     bands = []
     for f, kind in zip(fragments, kinds, strict=True):
@@ -420,8 +535,11 @@ def _refit_unambiguous(
         bands.append(float(np.clip(3.0 * sigma, params.min_band_m, params.max_band_m)))
     near = np.zeros(len(points), dtype=np.int16)
     for f, band in zip(fragments, bands, strict=True):
-        near += np.abs(points @ f.normal - f.offset) < band
+        if not f.horizontal_row:
+            near += np.abs(points @ f.normal - f.offset) < band
     for f, kind, band in zip(fragments, kinds, bands, strict=True):
+        if f.horizontal_row:
+            continue
         own = f.members[(np.abs(points[f.members] @ f.normal - f.offset) < band) & (near[f.members] == 1)]
         if len(own) >= 3:
             f.fit = own
@@ -460,7 +578,7 @@ def _split_by_view(
             if len(fit) < 3:
                 fit = members
             offset = float(points[fit].mean(axis=0) @ f.normal)
-            fragment = _Fragment(f.normal.copy(), offset, fit, members)
+            fragment = _Fragment(f.normal.copy(), offset, fit, members, f.horizontal_row)
             if j == i:
                 fragments[i] = fragment
             else:
@@ -477,6 +595,9 @@ def segment_planes(
 ) -> Segmentation:
     """Segment a map-frame cloud (a ``Cloud`` or points (N, 3)) into planes; see the module text.
 
+    A ``Cloud`` that carries each point's range σ also gets plumb walls through the rows of
+    horizontal-lidar returns measured from near that no plane took (``Plane.horizontal_row``).
+
     With the source lidar of each point (a ``Cloud`` carries it, or pass ``source``), RANSAC draws
     its plane hypotheses from vertical-lidar points only: every horizontal-lidar point lies in the
     one horizontal plane at the scanner's height, which is where the scanner was, not a surface.
@@ -487,9 +608,10 @@ def segment_planes(
     """
     params = params or SegmentationParams()
     view = None
+    range_sigma = None
     if isinstance(points, Cloud):
         source = points.source if source is None else source
-        view = points.view
+        view, range_sigma = points.view, points.range_sigma_m
         points = points.points
     p = np.asarray(points, dtype=np.float64)
     if p.ndim != 2 or p.shape[1] != 3:
@@ -512,6 +634,13 @@ def segment_planes(
             raise RoverscanError(f"segmentation got {len(source)} source labels for {len(p)} points")
         may_hypothesise = np.asarray(source) != PointSource.HORIZONTAL
     fragments = _merge_coplanar(p, _extract(p, params, progress, may_hypothesise), params)
+    if source is not None and range_sigma is not None and params.row_walls:
+        taken = np.zeros(len(p), dtype=bool)
+        for f in fragments:
+            taken[f.members] = True
+        near = range_sigma <= params.max_row_sigma_m
+        left = np.flatnonzero(~taken & near & (np.asarray(source) == PointSource.HORIZONTAL))
+        fragments += _row_walls(p, left, params, np.random.default_rng(params.seed + 1))
     for f in fragments:
         f.normal = _orient(f.normal)
         f.offset = float(p[f.fit].mean(axis=0) @ f.normal)
@@ -529,7 +658,19 @@ def segment_planes(
         members = np.sort(f.members)
         axes, extent = _axes_and_extent(p[members], f.normal, kind)
         labels[members] = len(planes)
-        planes.append(Plane(f.normal, f.offset, kind, members, fit_points.mean(axis=0), axes, extent, rms))
+        planes.append(
+            Plane(
+                f.normal,
+                f.offset,
+                kind,
+                members,
+                fit_points.mean(axis=0),
+                axes,
+                extent,
+                rms,
+                f.horizontal_row,
+            )
+        )
     if not planes:
         reason = "no plane with enough support"
     if progress:

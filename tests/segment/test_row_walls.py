@@ -1,0 +1,90 @@
+"""End walls seen by the horizontal lidar alone: plumb planes through its row, and the length they bound."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from roverscan.cloud.build import Cloud, PointSource
+from roverscan.measure.dimensions import measure_space
+from roverscan.segment.planes import segment_planes
+
+LENGTH, WIDTH, HEIGHT, SCANNER_Z = 12.0, 2.4, 3.0, 0.245
+
+
+def corridor_cloud(end_sigma_m: float, seed: int = 0) -> Cloud:
+    """A corridor x ∈ [0, 12], y ∈ [0, 2.4]: floor, ceiling and side walls swept by the vertical
+    lidar (σ 1 cm), the horizontal lidar's row on the side walls, and on the end walls the row
+    alone (points 2 cm apart, noise ``end_sigma_m`` across the wall)."""
+    rng = np.random.default_rng(seed)
+    parts, sources, sigmas = [], [], []
+
+    def add(points: np.ndarray, source: PointSource, sigma: float) -> None:
+        parts.append(points)
+        sources.append(np.full(len(points), source, np.uint8))
+        sigmas.append(np.full(len(points), sigma))
+
+    n = 20_000
+    x, y = rng.uniform(0.0, LENGTH, n), rng.uniform(0.0, WIDTH, n)
+    add(np.column_stack([x, y, rng.normal(0.0, 0.005, n)]), PointSource.VERTICAL, 0.005)
+    add(np.column_stack([x, y, HEIGHT + rng.normal(0.0, 0.01, n)]), PointSource.VERTICAL, 0.01)
+    for side in (0.0, WIDTH):
+        x, z = rng.uniform(0.5, LENGTH - 0.5, n), rng.uniform(0.0, HEIGHT, n)
+        add(np.column_stack([x, side + rng.normal(0.0, 0.005, n), z]), PointSource.VERTICAL, 0.005)
+        row_x = np.arange(0.5, LENGTH - 0.5, 0.02)
+        add(
+            np.column_stack([row_x, np.full_like(row_x, side), np.full_like(row_x, SCANNER_Z)]),
+            PointSource.HORIZONTAL,
+            0.0005,
+        )
+    for end in (0.0, LENGTH):
+        row_y = np.arange(0.05, WIDTH - 0.05, 0.02)
+        across = end + rng.normal(0.0, end_sigma_m, len(row_y))
+        add(
+            np.column_stack([across, row_y, np.full_like(row_y, SCANNER_Z)]),
+            PointSource.HORIZONTAL,
+            end_sigma_m,
+        )
+    points = np.concatenate(parts)
+    return Cloud(
+        points,
+        np.concatenate(sources),
+        np.ones(len(points), np.int64),
+        0.02,
+        len(points),
+        None,
+        np.concatenate(sigmas),
+    )
+
+
+PATH = np.column_stack([np.linspace(1.0, LENGTH - 1.0, 50), np.full(50, 1.2)])
+
+
+def test_end_walls_measured_from_near_become_row_walls_that_bound_the_length() -> None:
+    cloud = corridor_cloud(end_sigma_m=0.0005)
+    segmentation = segment_planes(cloud)
+    rows = [p for p in segmentation.planes if p.horizontal_row]
+    assert sorted(round(float(p.offset_m), 3) for p in rows) == [0.0, 12.0]
+    assert all(abs(p.normal[0]) > 0.999 and p.normal[2] == 0.0 for p in rows)
+    assert all(p.summary()["seen_by"] == "horizontal lidar row" for p in rows)
+    dims = measure_space(segmentation, path_xy=PATH)
+    length = dims.value("length")
+    assert length is not None and abs(length - LENGTH) < 0.002
+    assert "horizontal lidar's row" in next(m.method for m in dims if m.name == "length")
+    width = dims.value("width")
+    assert width is not None and abs(width - WIDTH) < 0.002
+
+
+def test_rows_seen_only_from_far_are_no_walls_and_the_length_stays_unmeasured() -> None:
+    # σ 5 cm: the end walls were seen from 5 m only; a scatter, not a wall the rover drove up to.
+    segmentation = segment_planes(corridor_cloud(end_sigma_m=0.05))
+    assert not any(p.horizontal_row for p in segmentation.planes)
+    dims = measure_space(segmentation, path_xy=PATH)
+    assert dims.value("length") is None
+    assert "no pair of opposing walls" in dims.missing["length"]
+
+
+def test_without_range_sigmas_no_row_walls_are_fitted() -> None:
+    cloud = corridor_cloud(end_sigma_m=0.0005)
+    cloud.range_sigma_m = None
+    segmentation = segment_planes(cloud)
+    assert not any(p.horizontal_row for p in segmentation.planes)
