@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from roverscan.measure.dimensions import measure_space
+from roverscan.measure.dimensions import measure_space, plane_distance
 from roverscan.segment.planes import Plane, PlaneKind, Segmentation
 
 
@@ -78,3 +78,21 @@ def test_walls_the_rover_drove_beyond_do_not_give_the_length() -> None:
     inside = np.column_stack([np.linspace(2.5, 5.5, 50), np.full(50, 2.0)])
     dims = measure_space(Segmentation(planes, np.zeros(0, dtype=np.int64)), path_xy=inside)
     assert dims.value("width") == 4.0 and dims.value("length") == 4.0
+
+
+def test_a_far_wall_tilted_by_its_noise_is_measured_along_the_family_direction() -> None:
+    # The end wall's own fit is tilted 3° (seen from far over a short stretch); its centroid lies
+    # 8 m from the opposite wall and 1 m off the room's middle line, where that tilt matters.
+    tilt = np.radians(3.0)
+    far = wall(8.0, None, 3000, 0.005, 4.0)
+    far.normal = np.array([np.cos(tilt), np.sin(tilt), 0.0])
+    far.centroid = np.array([8.0, 1.0, 1.5])
+    far.offset_m = float(far.normal @ far.centroid)
+    planes = [wall(0.0, None, 20_000, 0.001, 4.0), wall(None, 0.0, 20_000, 0.001, 8.0)]
+    planes += [wall(None, 4.0, 20_000, 0.001, 8.0), far]
+    dims = measure_space(Segmentation(planes, np.zeros(0, dtype=np.int64)))
+    length = dims.value("length")
+    # Along the family's direction (0.14° off x: the supports' mean) the error is 2.5 mm ...
+    assert length is not None and abs(length - 8.0) < 0.005
+    # ... where each centroid's distance to the other plane, tilted, is 2.6 cm short.
+    assert abs(plane_distance(planes[0], far) - 8.0) > 0.02

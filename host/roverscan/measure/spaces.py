@@ -5,7 +5,8 @@ the space's extent in the map (its cells' 1st to 99th percentile) marks where it
 are; the bounding wall on each side is the best-supported wall face parallel to that direction,
 within ``wall_search_m`` of that edge, facing into the space and running along it for at least
 ``min_overlap_fraction`` of the space's other extent. The dimension is the plane-to-plane distance
-of the two faces' planes (``plane_distance``); the longer one is ``<space>.length``, the shorter
+of the two faces' planes (``wall_pair_distance``: with the wall family's normal where a far
+face's own fit is tilted by its range noise); the longer one is ``<space>.length``, the shorter
 ``<space>.width``; ``<space>.height`` is floor to ceiling above the space's centre.
 
 Openings are named ``door-1``, ``window-1``, … in the order of the wall faces that hold them, and
@@ -25,8 +26,8 @@ from roverscan.measure.dimensions import (
     Measurement,
     Measurements,
     MeasureParams,
-    plane_distance,
     wall_families,
+    wall_pair_distance,
 )
 from roverscan.segment.planes import PlaneKind, Segmentation
 from roverscan.segment.spaces import Space
@@ -156,7 +157,7 @@ def measure_spaces(
             centres.append((d[:2], middle))
             spans.append(
                 (
-                    plane_distance(a, b),
+                    wall_pair_distance(a, b, d),
                     f"plane-to-plane distance between the space's bounding wall faces along {bearing:.1f}° "
                     f"({lo.points} and {hi.points} points)",
                 )
