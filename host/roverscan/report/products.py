@@ -18,7 +18,9 @@ from roverscan.errors import RoverscanError
 from roverscan.progress import ProgressCallback
 
 if TYPE_CHECKING:
+    from roverscan.cloud.build import Cloud
     from roverscan.process import StageTimer, SurveyMap
+    from roverscan.segment.planes import Segmentation
 
 VIRTUAL_SCAN_POSITIONS = 6
 
@@ -34,6 +36,18 @@ def _attempt(not_produced: dict[str, str], name: str, action: Callable[[], Any])
     except (RoverscanError, RuntimeError, ValueError, OSError) as exc:
         not_produced[name] = f"{type(exc).__name__}: {exc}"
         return None
+
+
+def wall_range_noise(cloud: Cloud, segmentation: Segmentation) -> dict[str, float]:
+    """What the lidars' range noise alone puts on the wall points: the rms over wall points of
+    their samples' datasheet σ (``Cloud.range_sigma_m``) across their plane, σ · |cos incidence|
+    from the direction towards the lidar (``Cloud.view``). Empty when the cloud lacks either."""
+    wall = np.flatnonzero(segmentation.point_kinds() == "wall")
+    if cloud.range_sigma_m is None or cloud.view is None or len(wall) == 0:
+        return {}
+    normals = np.array([p.normal for p in segmentation.planes])[segmentation.labels[wall]]
+    across = cloud.range_sigma_m[wall] * np.abs(np.einsum("ij,ij->i", cloud.view[wall], normals))
+    return {"wall_range_noise_rms_m": round(float(np.sqrt(np.mean(across**2))), 5)}
 
 
 def write_survey_products(
@@ -68,7 +82,9 @@ def write_survey_products(
         paths = [t[:, :2] for t in survey.trajectories.values()] or [trajectory[:, :2]]
         overall = measure_space(segmentation, path_xy=np.vstack(paths))
         is_free = grid_free_test(grid.probabilities, grid.resolution, grid.origin)
-        walls = wall_segments(points, segmentation, is_free=is_free) if len(points) else []
+        walls = (
+            wall_segments(points, segmentation, is_free=is_free, source=cloud.source) if len(points) else []
+        )
         spaces = find_spaces(grid.probabilities, grid.resolution, grid.origin, trajectory[:, :2])
         space_dims = measure_spaces(spaces, segmentation, walls)
         openings = place_openings(walls)
@@ -212,7 +228,12 @@ def write_survey_products(
             "frames_used": colouring.frames_used if colouring is not None else 0,
             "coloured_points": int(colouring.coloured.sum()) if colouring is not None else 0,
         },
-        "cloud": {"points": len(points), "file": "cloud.ply", "frame": f"{survey.reference}/map"},
+        "cloud": {
+            "points": len(points),
+            "file": "cloud.ply",
+            "frame": f"{survey.reference}/map",
+            **wall_range_noise(cloud, segmentation),
+        },
         "not_produced": not_produced,
         "products": [*products, "report.html"],
         "point_kinds": kinds,  # not for report.json: the plane kind per point, for scoring

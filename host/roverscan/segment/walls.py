@@ -28,6 +28,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
+from roverscan.cloud.build import PointSource
 from roverscan.segment.planes import UP, Plane, PlaneKind, Segmentation
 
 FloatArray = NDArray[np.float64]
@@ -59,6 +60,9 @@ class WallParams:
     reveal_min_points: int = 10
     jamb_window_m: float = 0.02  # a door's jamb face: the densest window of this width ...
     jamb_min_share: float = 0.3  # ... holding at least this share of the points near the jamb
+    # ... and at least this many: a door passed once at 1.3 m shows each jamb face to the
+    # horizontal lidar in 5–10 precise returns (new building, true poses: 10 required lost them).
+    jamb_min_points: int = 5
 
 
 @dataclass
@@ -176,12 +180,20 @@ LINE_WIDTH_M = 0.015
 
 
 def _jamb(
-    u: FloatArray, z: FloatArray, inward: float, fallback: float, through_u: FloatArray | None = None
+    u: FloatArray,
+    z: FloatArray,
+    inward: float,
+    fallback: float,
+    through_u: FloatArray | None = None,
+    row_u: FloatArray | None = None,
 ) -> float:
     """The jamb's position along the wall from the wall points beside it.
 
-    The horizontal lidar's row (one height, far denser than any other) sweeps the jamb at a
-    fraction of a line spacing: its innermost point is the jamb. Otherwise the jamb lies between
+    The horizontal lidar's row sweeps the jamb at a fraction of a line spacing: its innermost
+    point is the jamb. The row is the horizontal lidar's points (``row_u``: their positions along
+    the wall, from the cloud's source labels) or, without labels, the densest 1 cm of heights
+    (one height, far denser than any other; near a jamb the vertical lines can make that test
+    fail). Otherwise the jamb lies between
     the last vertical scan line on the wall beside the opening and the first line that passes
     through it (seen on the lintel above, or the wall below a sill: ``through_u``); the midpoint
     of the two is unbiased, with an error within half the local line spacing. Without a line
@@ -189,12 +201,16 @@ def _jamb(
     """
     if u.size == 0:
         return fallback
-    rows = np.round(z / 0.01).astype(np.int64)  # the row is level within millimetres
-    values, counts = np.unique(rows, return_counts=True)
-    densest = int(np.argmax(counts))
-    if counts.size > 3 and counts[densest] > 4 * np.median(counts):
-        row = u[rows == values[densest]]
-        return float(row.max() if inward > 0 else row.min())
+    if row_u is not None:
+        if row_u.size >= 3:
+            return float(row_u.max() if inward > 0 else row_u.min())
+    else:
+        rows = np.round(z / 0.01).astype(np.int64)  # the row is level within millimetres
+        values, counts = np.unique(rows, return_counts=True)
+        densest = int(np.argmax(counts))
+        if counts.size > 3 and counts[densest] > 4 * np.median(counts):
+            in_row = u[rows == values[densest]]
+            return float(in_row.max() if inward > 0 else in_row.min())
     inner = u * inward
     edge = float(inner.max())
     last = float(inner[inner > edge - LINE_WIDTH_M].mean())  # the innermost line on the wall
@@ -208,9 +224,16 @@ def _jamb(
 
 
 def _find_openings(
-    u: FloatArray, z: FloatArray, u0: float, z0: float, z1: float, p: WallParams
+    u: FloatArray,
+    z: FloatArray,
+    u0: float,
+    z0: float,
+    z1: float,
+    p: WallParams,
+    row: NDArray[np.bool_] | None = None,
 ) -> list[Opening]:
-    """Openings of one segment from its points' wall coordinates (z above the floor at z0)."""
+    """Openings of one segment from its points' wall coordinates (z above the floor at z0);
+    ``row`` marks the horizontal lidar's points, when known."""
     from scipy import ndimage
 
     cell = p.cell_m
@@ -261,8 +284,12 @@ def _find_openings(
             & (u > lo_u - 0.5)
             & (u < hi_u + 0.5)
         )
-        u_start = _jamb(u[left], z[left], +1.0, lo_u, u[off_band & (u > lo_u - cell)])
-        u_end = _jamb(u[right], z[right], -1.0, hi_u, u[off_band & (u < hi_u + cell)])
+        row_left = row_right = None
+        if row is not None:
+            row_left = u[band & row & (u < lo_u + cell) & (u > lo_u - 0.5)]
+            row_right = u[band & row & (u > hi_u - cell) & (u < hi_u + 0.5)]
+        u_start = _jamb(u[left], z[left], +1.0, lo_u, u[off_band & (u > lo_u - cell)], row_left)
+        u_end = _jamb(u[right], z[right], -1.0, hi_u, u[off_band & (u < hi_u + cell)], row_right)
         between = (u > u_start + p.jamb_margin_m) & (u < u_end - p.jamb_margin_m)
         above = z[between & (z - z0 >= top - cell)] - z0
         head = float(above.min()) if above.size else top
@@ -282,15 +309,15 @@ def _jamb_face(u: FloatArray, p: WallParams) -> float | None:
     noise, wherever the horizontal lidar swept it (a door the rover drove through or passed
     close by). Points of the room behind the wall, or of the wall's far face, spread evenly.
     The face is the median of the densest ``jamb_window_m`` of points when that window holds
-    at least ``jamb_min_share`` of them (and ``reveal_min_points``); otherwise None: no face seen.
+    at least ``jamb_min_share`` of them (and ``jamb_min_points``); otherwise None: no face seen.
     """
-    if u.size < p.reveal_min_points:
+    if u.size < p.jamb_min_points:
         return None
     s = np.sort(u)
     half = 0.5 * p.jamb_window_m
     counts = np.searchsorted(s, s + half, side="right") - np.searchsorted(s, s - half, side="left")
     densest = int(np.argmax(counts))
-    if counts[densest] < max(p.reveal_min_points, p.jamb_min_share * u.size):
+    if counts[densest] < max(p.jamb_min_points, p.jamb_min_share * u.size):
         return None
     centre = s[densest]
     return float(np.median(s[np.abs(s - centre) <= half]))
@@ -372,11 +399,14 @@ def wall_segments(
     segmentation: Segmentation,
     params: WallParams | None = None,
     is_free: FreeTest | None = None,
+    source: NDArray[np.uint8] | None = None,
 ) -> list[WallSegment]:
     """The bounded wall faces of a segmentation, with their openings and thickness; see the module text.
 
     ``is_free(xy (N, 2)) -> (N,) bool`` says which map positions the 2D map saw free
-    (``grid_free_test``); it tells each face's observed side.
+    (``grid_free_test``); it tells each face's observed side. ``source`` (the cloud's
+    ``PointSource`` per point) tells the horizontal lidar's row, whose innermost point beside an
+    opening is its jamb.
     """
     p = params or WallParams()
     pts = np.asarray(points, dtype=np.float64)
@@ -389,6 +419,7 @@ def wall_segments(
         if plane.kind != PlaneKind.WALL:
             continue
         members = pts[plane.inliers]
+        member_row = None if source is None else np.asarray(source)[plane.inliers] == PointSource.HORIZONTAL
         normal = plane.normal.copy()
         u_axis = np.cross(UP, normal)
         u_axis /= np.linalg.norm(u_axis)
@@ -421,7 +452,8 @@ def wall_segments(
             sign = float(seen_normal @ normal)
             seg_u_axis = np.cross(UP, seen_normal)
             seg_u = su * sign  # u along the observed-side axis
-            openings = _find_openings(seg_u, sz, float(seg_u.min()), z0, z1, p)
+            row = None if member_row is None else member_row[in_run]
+            openings = _find_openings(seg_u, sz, float(seg_u.min()), z0, z1, p, row)
             if openings:
                 depth = plane.offset_m * sign - pts @ seen_normal
                 near = (depth > 0.0) & (depth < p.max_thickness_m)
