@@ -14,6 +14,11 @@ deviation and largest error).
 ``--cache DIR`` keeps the simulated sessions (DIR/WORLD-SEED/session) and reuses them, so a change
 of the processing is measured on the same recordings; ``--keep DIR`` keeps each run's products
 (DIR/WORLD-SEED/report.json and the rest).
+
+``--true-poses`` builds every rover's cloud from its true path (expressed in the SLAM's map frame
+by the inverse of the ATE alignment, so the SLAM's 2D map still lines up) instead of the SLAM
+trajectory: what is then missed is the products' own error, not the SLAM's (the true path is
+read at the recorded sample times: the SLAM's heading fits it best with no time shift).
 """
 
 from __future__ import annotations
@@ -22,12 +27,19 @@ import argparse
 import shutil
 import tempfile
 import time
-from dataclasses import dataclass
+from collections.abc import Iterator
+from contextlib import contextmanager, nullcontext
+from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any
 
+import numpy as np
+
+from roverscan import process
 from roverscan.config.team import default_team
 from roverscan.process import process_session
+from roverscan.scoring import survey_to_world, true_poses_at
+from roverscan.session.reader import SessionReader
 from roverscan.sim.world import load_world
 
 WORLDS = ("corridor", "academic-block", "new-building", "featureless-corridor")
@@ -88,7 +100,45 @@ def report_figures(world: str, seed: int, report: dict[str, Any]) -> list[Figure
     return figures
 
 
-def run_world(world: str, seed: int, cache: Path | None, keep: Path | None) -> tuple[dict[str, Any], float]:
+@contextmanager
+def mapping_on_true_poses(session: Path) -> Iterator[None]:
+    """While active, ``process_session`` maps every rover of ``session`` with its true path.
+
+    The SLAM still runs (its 2D map bounds the spaces); the true path is then taken into the SLAM's
+    map frame by the inverse of the ATE alignment, becomes the rover's trajectory, and the 3D cloud
+    is built again with it.
+    """
+    from roverscan.cloud.build import build_cloud
+    from roverscan.slam.se2 import PoseTrack
+
+    truth = SessionReader(session).ground_truth()
+    if truth is None:
+        raise SystemExit(f"{session}: no ground truth for --true-poses")
+    slam_mapping = process.map_rover
+
+    def map_rover_on_true_poses(rover_id: str, config: Any, streams: Any, *args: Any) -> process.RoverMap:
+        mapped = slam_mapping(rover_id, config, streams, *args)
+        path = truth.paths[rover_id]
+        rotation, translation = survey_to_world(mapped.slam.stamps, mapped.slam.poses, path)
+        times = np.asarray(path.t, dtype=np.float64)
+        world_poses = true_poses_at(path, times)
+        xy = (world_poses[:, :2] - translation) @ rotation  # rotation.T applied to each row
+        yaw = world_poses[:, 2] - np.arctan2(rotation[1, 0], rotation[0, 0])
+        track = PoseTrack(times, np.column_stack([xy, yaw]))
+        slam = replace(mapped.slam, poses=track.at(mapped.slam.stamps), odometry_track=None)
+        cloud = build_cloud(streams, config, track.at, voxel_m=mapped.cloud.voxel_m)
+        return process.RoverMap(rover_id, config, streams, slam, cloud)
+
+    process.map_rover = map_rover_on_true_poses
+    try:
+        yield
+    finally:
+        process.map_rover = slam_mapping
+
+
+def run_world(
+    world: str, seed: int, cache: Path | None, keep: Path | None, true_poses: bool = False
+) -> tuple[dict[str, Any], float]:
     """Simulate (or reuse a cached session) and process one world; the report and processing CPU s."""
     from roverscan.cli import run_simulation
 
@@ -102,7 +152,8 @@ def run_world(world: str, seed: int, cache: Path | None, keep: Path | None) -> t
         if run_dir.exists():
             shutil.rmtree(run_dir)
         cpu = time.process_time()
-        report = process_session(session, run_dir, force=True)
+        with mapping_on_true_poses(session) if true_poses else nullcontext():
+            report = process_session(session, run_dir, force=True)
         return report, time.process_time() - cpu
 
 
@@ -121,8 +172,6 @@ def print_table(figures: list[Figure]) -> None:
 
 def print_summary(figures: list[Figure]) -> None:
     """Per kind of figure over every run: how many within target, mean, sd and largest error."""
-    import numpy as np
-
     print()
     print(f"{'kind':16} {'n':>4} {'within':>7} {'mean':>8} {'sd':>7} {'max |e|':>8}  target")
     for kind, (unit, target) in TARGETS.items():
@@ -143,16 +192,21 @@ def main() -> None:
     parser.add_argument("--seeds", default="7")
     parser.add_argument("--cache", type=Path, default=None, help="keep and reuse simulated sessions here")
     parser.add_argument("--keep", type=Path, default=None, help="keep each run's products here")
+    parser.add_argument(
+        "--true-poses", action="store_true", help="build the clouds from the true paths, not the SLAM's"
+    )
     args = parser.parse_args()
     figures: list[Figure] = []
     for world in args.worlds.split(","):
         for seed in (int(s) for s in args.seeds.split(",")):
-            report, cpu = run_world(world, seed, args.cache, args.keep)
+            report, cpu = run_world(world, seed, args.cache, args.keep, args.true_poses)
             ate = report["rovers"][0].get("ate_rmse_m", float("nan"))
             t = report["timings_s"]
+            noise = report["cloud"].get("wall_range_noise_rms_m", float("nan"))
             print(
                 f"# {world} seed {seed}: ATE {100 * ate:.1f} cm, processing CPU {cpu:.1f} s "
-                f"(segment {t.get('segment', 0):.1f} s, measure {t.get('measure', 0):.1f} s wall)",
+                f"(segment {t.get('segment', 0):.1f} s, measure {t.get('measure', 0):.1f} s wall), "
+                f"wall points' range noise alone {100 * noise:.2f} cm rms",
                 flush=True,
             )
             figures += report_figures(world, seed, report)
