@@ -58,13 +58,16 @@ def test_eq9_moves_points_and_eq10_accumulates() -> None:
     assert len(merged) == 4
 
 
-def test_eq9_turns_the_directions_towards_the_lidar_with_the_points() -> None:
+def test_eq9_turns_the_directions_towards_the_lidar_and_keeps_the_range_sigmas() -> None:
     points = np.array([[1.0, 0.0, 0.5], [0.0, 2.0, 1.0]])
     view = np.array([[-1.0, 0.0, 0.0], [0.0, -1.0, 0.0]])
-    cloud = Cloud(points, np.zeros(2, np.uint8), np.ones(2, np.int64), 0.0, 2, view)
+    sigma = np.array([0.0005, 0.02])
+    cloud = Cloud(points, np.zeros(2, np.uint8), np.ones(2, np.int64), 0.0, 2, view, sigma)
     moved = transform_cloud(cloud, np.array([10.0, -1.0, math.pi / 2]))
     assert moved.view is not None
     np.testing.assert_allclose(moved.view, [[0.0, -1.0, 0.0], [1.0, 0.0, 0.0]], atol=1e-12)
+    assert moved.range_sigma_m is not None  # the ranges behind the points do not change with the move
+    np.testing.assert_array_equal(moved.range_sigma_m, sigma)
 
 
 def test_no_lidar_sighting_is_a_clear_error() -> None:

@@ -385,7 +385,9 @@ def rebuilt_cloud(rover: RoverMap, joint: JointGraph, placement: FloatArray) -> 
         turn[:, :2] = 0.0
         view = cloud.view.copy()
         view[:, :2] = transform_points(turn, cloud.view[:, :2])
-    moved = Cloud(points, cloud.source, cloud.sample_counts, cloud.voxel_m, cloud.raw_samples, view)
+    moved = Cloud(
+        points, cloud.source, cloud.sample_counts, cloud.voxel_m, cloud.raw_samples, view, cloud.range_sigma_m
+    )
     joint.rebuilt_clouds[rover.rover_id] = moved
     return moved
 

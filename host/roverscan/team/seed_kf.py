@@ -114,8 +114,9 @@ def transform_cloud(cloud: Cloud, pose: FloatArray) -> Cloud:
     points = cloud.points @ rotation.T + np.array([pose[0], pose[1], 0.0])
     # The directions towards the lidar turn with the points (the side each surface was seen from).
     view = None if cloud.view is None else cloud.view @ rotation.T
+    sigma = None if cloud.range_sigma_m is None else cloud.range_sigma_m.copy()  # ranges do not change
     return Cloud(
-        points, cloud.source.copy(), cloud.sample_counts.copy(), cloud.voxel_m, cloud.raw_samples, view
+        points, cloud.source.copy(), cloud.sample_counts.copy(), cloud.voxel_m, cloud.raw_samples, view, sigma
     )
 
 
