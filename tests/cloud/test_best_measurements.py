@@ -8,8 +8,8 @@ import numpy as np
 import pytest
 
 from roverscan.cloud.build import build_cloud
-from roverscan.cloud.voxel import best_measurements, range_sigma
-from roverscan.config.rover import RoverConfig
+from roverscan.cloud.voxel import best_measurements
+from roverscan.config.rover import LidarSpec, RoverConfig
 from roverscan.errors import RoverscanError
 from roverscan.session.records import LaserScan, RoverStreams
 
@@ -21,7 +21,7 @@ def wall_samples(origin: np.ndarray, n: int, wall_y: float, rng: np.random.Gener
     targets = np.column_stack([rng.uniform(0.0, 1.0, n), np.full(n, wall_y), rng.uniform(0.5, 1.5, n)])
     rays = targets - origin
     ranges = np.linalg.norm(rays, axis=1)
-    sigma = range_sigma(ranges, 0.0005, 1.5, 0.01)
+    sigma = LidarSpec(near_sigma_m=0.0005, near_limit_m=1.5, far_sigma_fraction=0.01).range_sigma(ranges)
     measured = origin + rays / ranges[:, None] * (ranges + sigma * rng.standard_normal(n))[:, None]
     return measured, np.tile(origin, (n, 1)), sigma
 

@@ -28,7 +28,6 @@ from roverscan.cloud.transforms import (
 )
 from roverscan.cloud.voxel import (
     best_measurements,
-    range_sigma,
     voxel_downsample,
     voxel_downsample_with_values,
 )
@@ -166,9 +165,7 @@ def _scan_samples(
         points.append(to_lidar_frame(scan.ranges[ok], scan.angles[ok]))
         origins.append(to_lidar_frame(np.zeros(int(ok.sum())), scan.angles[ok]))
         times.append(scan.sample_times[ok])
-        sigmas.append(
-            range_sigma(scan.ranges[ok], spec.near_sigma_m, spec.near_limit_m, spec.far_sigma_fraction)
-        )
+        sigmas.append(spec.range_sigma(scan.ranges[ok]))
     return points, origins, times, sigmas
 
 

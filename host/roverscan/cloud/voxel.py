@@ -98,15 +98,6 @@ def _group_means(
     return means, totals
 
 
-def range_sigma(
-    ranges: FloatArray, near_sigma_m: float, near_limit_m: float, far_fraction: float
-) -> FloatArray:
-    """The RPLidar's distance noise (1 σ) at each range, from its datasheet (``LidarSpec``):
-    ``near_sigma_m`` below ``near_limit_m``, ``far_fraction`` of the range beyond."""
-    r = np.asarray(ranges, dtype=np.float64)
-    return np.where(r < near_limit_m, near_sigma_m, far_fraction * r)
-
-
 def best_measurements(
     points: FloatArray,
     origins: FloatArray,

@@ -11,6 +11,8 @@ from __future__ import annotations
 import math
 from typing import Annotated, Literal
 
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
 from pydantic import BaseModel, ConfigDict, Field, model_validator
 
 Positive = Annotated[float, Field(gt=0)]
@@ -83,6 +85,12 @@ class LidarSpec(Strict):
     glancing_limit_deg: Annotated[float, Field(gt=0, le=90)] = 80.0
     dark_reflectivity: Fraction = 0.08
     baud: int = 115200
+
+    def range_sigma(self, ranges: ArrayLike) -> NDArray[np.float64]:
+        """Distance noise (1 σ, metres) at each range, from the datasheet: ``near_sigma_m`` below
+        ``near_limit_m``, ``far_sigma_fraction`` of the range beyond."""
+        r = np.asarray(ranges, dtype=np.float64)
+        return np.where(r < self.near_limit_m, self.near_sigma_m, self.far_sigma_fraction * r)
 
     @model_validator(mode="after")
     def _range_order(self) -> LidarSpec:

@@ -83,11 +83,6 @@ def sample_schedule(
     return times, angle_deg, start_flag
 
 
-def range_sigma(spec: LidarSpec, true_range: FloatArray) -> FloatArray:
-    """Distance noise (1 sigma, metres) at each true range."""
-    return np.where(true_range < spec.near_limit_m, spec.near_sigma_m, spec.far_sigma_fraction * true_range)
-
-
 def chassis_entry_range(origin: FloatArray, directions: FloatArray, body: BodyConfig) -> FloatArray:
     """Range along each ray (base_link frame) at which it enters the rover's chassis box, else inf.
 
@@ -169,7 +164,7 @@ def measure_samples(
 
     hit = np.isfinite(true_range)
     safe_range = np.where(hit, true_range, 0.0)
-    measured = safe_range + range_sigma(spec, safe_range) * rng.standard_normal(n)
+    measured = safe_range + spec.range_sigma(safe_range) * rng.standard_normal(n)
 
     incidence_deg = np.degrees(np.arccos(np.clip(cos_incidence, 0.0, 1.0)))
     onset = spec.glancing_limit_deg - beh.glancing_onset_deg

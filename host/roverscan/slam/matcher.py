@@ -28,7 +28,7 @@ from scipy.spatial import cKDTree
 
 from roverscan.slam import kernels
 from roverscan.slam.grid import LogOddsGrid
-from roverscan.slam.se2 import transform_points, wrap_angle
+from roverscan.slam.se2 import moved_beyond, transform_points, wrap_angle
 
 FloatArray = NDArray[np.float64]
 
@@ -301,12 +301,7 @@ class LocalPointMap:
 
     def is_due(self, pose: FloatArray) -> bool:
         """Whether a scan at ``pose`` should become a keyframe."""
-        last = self._last_pose
-        if last is None:
-            return True
-        moved = float(np.hypot(pose[0] - last[0], pose[1] - last[1]))
-        turned = abs(float(wrap_angle(pose[2] - last[2])))
-        return moved >= self.keyframe_distance_m or turned >= self.keyframe_angle_rad
+        return moved_beyond(self._last_pose, pose, self.keyframe_distance_m, self.keyframe_angle_rad)
 
     def add(self, pose: FloatArray, points: FloatArray, ranges: FloatArray, max_range_m: float) -> None:
         """Keep a scan's returns (base_link, beam order, their ``ranges``) seen from ``pose``, those

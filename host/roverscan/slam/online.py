@@ -33,6 +33,7 @@ from roverscan.slam.matcher import LocalPointMap
 from roverscan.slam.pipeline import (
     _MIN_POINTS_TO_MATCH,
     deskewed_returns,
+    map_update_due,
     match_with_prior,
     new_local_point_map,
     new_map_levels,
@@ -42,7 +43,7 @@ from roverscan.slam.pipeline import (
     refit_motion,
     update_map,
 )
-from roverscan.slam.se2 import PoseTrack, compose, exp_twist, log_pose, relative, wrap_angle
+from roverscan.slam.se2 import PoseTrack, compose, exp_twist, log_pose, relative
 
 FloatArray = NDArray[np.float64]
 
@@ -165,7 +166,7 @@ class OnlineSlam:
             self._odometry.popleft()
 
         # 4. Map update after enough motion (the map grows as the rover explores).
-        if len(points) and self._moved_enough(pose):
+        if len(points) and map_update_due(self._last_update_pose, pose, self.config):
             update_map(
                 self._levels, pose, points, scan_points.beam_order, scan_points.sample_count, self._mount
             )
@@ -173,14 +174,6 @@ class OnlineSlam:
             self._grid = None
             self.map_updates += 1
         return self._poses[-1].copy()
-
-    def _moved_enough(self, pose: FloatArray) -> bool:
-        last = self._last_update_pose
-        if last is None:
-            return True
-        moved = float(np.hypot(pose[0] - last[0], pose[1] - last[1]))
-        turned = abs(float(wrap_angle(pose[2] - last[2])))
-        return moved >= self.config.map_update_distance_m or turned >= self.config.map_update_angle_rad
 
     # ----------------------------------------------------------------------------- outputs
 

@@ -45,6 +45,7 @@ from roverscan.slam.se2 import (
     exp_twist,
     inverse,
     log_pose,
+    moved_beyond,
     relative,
     transform_points,
     wrap_angle,
@@ -528,7 +529,7 @@ def run_slam(
             scan_offsets[k] = relative(keyframes.front_poses[-1], pose) if keyframes.front_poses else 0.0
 
         # 6. Map update (log-odds, free fan, occupied endpoints) after enough motion.
-        if len(points) and _moved_enough(last_update_pose, pose, config):
+        if len(points) and map_update_due(last_update_pose, pose, config):
             update_map(levels, pose, points, scan_points.beam_order, scan_points.sample_count, mount)
             last_update_pose = pose.copy()
         if progress is not None:
@@ -617,9 +618,6 @@ def rebuilt_map(
     return levels
 
 
-def _moved_enough(last: FloatArray | None, pose: FloatArray, config: SlamConfig) -> bool:
-    if last is None:
-        return True
-    moved = float(np.hypot(pose[0] - last[0], pose[1] - last[1]))
-    turned = abs(float(wrap_angle(pose[2] - last[2])))
-    return moved >= config.map_update_distance_m or turned >= config.map_update_angle_rad
+def map_update_due(last: FloatArray | None, pose: FloatArray, config: SlamConfig) -> bool:
+    """Whether a scan at ``pose`` is drawn into the map: moved or turned enough since the last."""
+    return moved_beyond(last, pose, config.map_update_distance_m, config.map_update_angle_rad)

@@ -25,6 +25,18 @@ def _wrap_scalar(angle: float) -> float:
     return (angle + math.pi) % (2.0 * math.pi) - math.pi
 
 
+def moved_beyond(last: ArrayLike | None, pose: ArrayLike, distance_m: float, angle_rad: float) -> bool:
+    """Whether ``pose`` is at least ``distance_m`` or ``angle_rad`` away from ``last`` (True when
+    there is no ``last``): the keyframe and map-update rules."""
+    if last is None:
+        return True
+    a = np.asarray(last, dtype=np.float64)
+    b = np.asarray(pose, dtype=np.float64)
+    moved = float(np.hypot(b[0] - a[0], b[1] - a[1]))
+    turned = abs(float(wrap_angle(b[2] - a[2])))
+    return moved >= distance_m or turned >= angle_rad
+
+
 def compose(a: ArrayLike, b: ArrayLike) -> FloatArray:
     """a ⊕ b for poses (..., 3)."""
     a = np.asarray(a, dtype=np.float64)
