@@ -102,7 +102,10 @@ def test_station_drives_watches_and_records_a_simulated_team(tmp_path: Path) -> 
             "record", "--out", str(session_dir), "--rovers", "r1,r2", "--mode", "client",
             "--connect", endpoint, "--quiet",
         )  # fmt: skip
-        time.sleep(3.0)  # both rovers standing: the recorder is linked and the SLAM has a start
+        # The recorder starts a rover's MCAP at its first sample: both files there means it hears both
+        # (a fixed wait was too short on a loaded machine, and r1's drive went unrecorded).
+        _wait_for(lambda: all((session_dir / f"{r}.mcap").exists() for r in ("r1", "r2")), 60)
+        time.sleep(2.0)  # both rovers standing and recorded: the SLAM has a start
 
         speed_r1 = _drive_forward(teleop, 4, DRIVE_S)  # r1 at 0.2 m/s
         r1_stopped_at = time.time() + 0.5  # Space: PWM 0 at once; the wheels coast to rest
@@ -125,10 +128,13 @@ def test_station_drives_watches_and_records_a_simulated_team(tmp_path: Path) -> 
 
         # The live view served Foxglove every stream of both rovers and their live maps.
         assert view.maps_published >= 4
+
         # The online SLAM kept up: (almost) every horizontal scan the station heard went into a map.
-        heard = sum(teleop.stats[r].counts["scan/horizontal"] for r in ("r1", "r2"))
-        time.sleep(0.5)
-        assert view.scans_matched >= 0.9 * heard, (view.scans_matched, heard)
+        # (Scans wait in a queue for the next map period: on a loaded machine a backlog drains late.)
+        def heard() -> int:
+            return sum(teleop.stats[r].counts["scan/horizontal"] for r in ("r1", "r2"))
+
+        _wait_for(lambda: view.scans_matched >= 0.9 * heard(), 20)
         assert view.map_seconds < 0.5 * (time.monotonic() - started)  # mapping CPU: a fraction of a core
         protocol, topics = advertised_topics(view.port)
         assert protocol == SUBPROTOCOL
@@ -147,7 +153,9 @@ def test_station_drives_watches_and_records_a_simulated_team(tmp_path: Path) -> 
             moved = math.hypot(odometry[-1].x - odometry[0].x, odometry[-1].y - odometry[0].y)
             assert 0.1 < moved < 1.2 * 0.2 * DRIVE_S, (rover_id, moved)
         r1_after = [o for o in reader.streams("r1").odometry if o.stamp >= r1_stopped_at]
-        assert len(r1_after) > 50  # r1 stood still while r2 drove
+        # r1 stood still while r2 drove (judged by the stamps' span: on a loaded machine the simulated
+        # firmware falls behind real time and sends fewer odometry samples per second).
+        assert len(r1_after) > 10 and r1_after[-1].stamp - r1_after[0].stamp > 0.5 * DRIVE_S
         assert math.hypot(r1_after[-1].x - r1_after[0].x, r1_after[-1].y - r1_after[0].y) < 0.02
 
         out = tmp_path / "products"
