@@ -9,7 +9,10 @@ Per frame:
    (``height_m / diameter_m``), at least ``min_width_px`` wide;
 3. the blob's width gives the range (pinhole: r = f_x · diameter / width) and its centre column the
    bearing (atan of the column's offset from the principal point over f_x); both move from the
-   camera's mount into base_link;
+   camera's mount into base_link. The bearing's σ is a quarter of the blob's width (at least a
+   pixel) and at least ``bearing_floor_rad``: in the simulated meetings the tag's bearing was off by
+   0.25–0.5° in the same direction frame after frame (the lidar's by ±0.02° at a standstill), an
+   error that a meeting's fifteen-odd frames do not average out;
 4. with a UWB range at hand, blobs whose range disagrees with it by more than the camera's own
    range uncertainty plus the UWB's are dropped; of the rest the largest blob wins.
 
@@ -53,6 +56,9 @@ class CameraTagDetector:
     min_fill: float = 0.6
     aspect_tolerance: float = 0.45  # allowed relative deviation of height/width from the tag's
     range_fraction_sigma: float = 0.15  # camera range σ per metre of range (width quantisation)
+    # Bearing σ floor (rad) of one frame: the tag's edges fall on the same pixels frame after frame
+    # (a 160-px frame's pixel is ~0.4°), so the centroid's error does not average out over a meeting.
+    bearing_floor_rad: float = math.radians(1.0)
     uwb_gate_m: float = 0.6
 
     def tag_hue(self) -> int:
@@ -118,7 +124,7 @@ class CameraTagDetector:
                     range_m=r,
                     bearing_rad=math.atan2(y, x),
                     range_sigma_m=sigma_r,
-                    bearing_sigma_rad=max(1.0, 0.25 * blob.width_px) / fx,
+                    bearing_sigma_rad=math.hypot(max(1.0, 0.25 * blob.width_px) / fx, self.bearing_floor_rad),
                     source="camera",
                 )
                 if best is None or blob.width_px > best[0]:
