@@ -5,8 +5,10 @@ map against the true walls, the dimensions, and what merging costs.
                                          [--rovers 2]   (new-building also takes --rovers 3)
 
 Per meeting it prints our final estimate's error and the seed's KF's (``merge.pairs`` of
-report.json: at the meeting, against the trajectories aligned to the truth, and with each rover's
-own SLAM drift taken out). The wall RMSE takes each placed rover's cloud into the world through the
+report.json, against the trajectories aligned to the truth): the transform relating the two maps as
+wholes through the jointly corrected trajectories, and the corrected trajectories' relation at the
+meeting (also with each rover's own SLAM drift taken out: what the meeting itself measured).
+The wall RMSE takes each placed rover's cloud into the world through the
 reference rover's trajectory alignment (and, "alone", each rover's cloud through its own alignment:
 the single-rover floor the merge starts from) and measures every point between 0.3 m and 2.5 m height
 that lies within 15 cm of a true wall face (pillars, other rovers and furniture are left out).
@@ -126,12 +128,15 @@ def main() -> None:
         print(f"== {name}, {args.rovers} rovers, seed {args.seed}")
         for p in section["pairs"]:
             seed = p.get("seed_kf", {})
+            at = p.get("at_meeting", p)
             icp_use = "used" if p.get("icp", {}).get("accepted") else "not used"
             print(
                 f"  {p['a']}-{p['b']} ({p['method']}): ours {p['translation_error_m'] * 100:.1f} cm "
-                f"{p['rotation_error_deg']:.2f} deg (at the meeting, SLAM drift out: "
-                f"{p.get('meeting_translation_error_m', math.nan) * 100:.1f} cm "
-                f"{p.get('meeting_rotation_error_deg', math.nan):.2f} deg); seed KF "
+                f"{p['rotation_error_deg']:.2f} deg (the maps as wholes); at the meeting "
+                f"{at.get('translation_error_m', math.nan) * 100:.1f} cm "
+                f"{at.get('rotation_error_deg', math.nan):.2f} deg (SLAM drift out: "
+                f"{at.get('meeting_translation_error_m', math.nan) * 100:.1f} cm "
+                f"{at.get('meeting_rotation_error_deg', math.nan):.2f} deg); seed KF "
                 f"{seed.get('translation_error_m', math.nan) * 100:.1f} cm "
                 f"{seed.get('rotation_error_deg', math.nan):.2f} deg"
                 f"; sigma {p['sigma']['x_m'] * 100:.1f}/{p['sigma']['y_m'] * 100:.1f} cm "

@@ -9,7 +9,7 @@ from types import SimpleNamespace
 import numpy as np
 
 from roverscan.slam.config import SlamConfig
-from roverscan.slam.se2 import PoseTrack
+from roverscan.slam.se2 import PoseTrack, compose
 from roverscan.team.joint_graph import (
     MATCH_CORRELATION_M,
     TRAJECTORY_SIGMA_SCALE,
@@ -19,6 +19,7 @@ from roverscan.team.joint_graph import (
     _sighting_information,
     _standstill_turns,
     position_only,
+    trajectory_fit,
     well_constrained,
 )
 
@@ -118,3 +119,16 @@ def test_a_slam_turn_while_the_wheels_stand_still_loosens_only_that_step() -> No
     # Without odometry nothing is doubted.
     no_odometry = SimpleNamespace(slam=SimpleNamespace(odometry_track=None))
     assert np.all(_standstill_turns(no_odometry, stamps, slam) == 0.0)
+
+
+def test_trajectory_fit_recovers_a_rigid_motion_and_centres_a_stretch() -> None:
+    x = np.linspace(0.0, 20.0, 41)
+    poses = np.column_stack([x, 0.02 * x, np.full_like(x, 0.3)])
+    motion = np.array([1.5, -2.0, math.radians(30.0)])
+    np.testing.assert_allclose(trajectory_fit(poses, compose(motion, poses)), motion, atol=1e-9)
+    # A trajectory the graph stretched by 1 % along x: the best rigid fit lays the SLAM's middle
+    # onto the stretched middle (0.1 m on), not its first pose (which stays put).
+    stretched = poses.copy()
+    stretched[:, 0] *= 1.01
+    fit = trajectory_fit(poses, stretched)
+    assert abs(fit[0] - 0.1) < 1e-9 and abs(fit[1]) < 1e-9 and abs(fit[2]) < 1e-12

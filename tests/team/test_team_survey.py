@@ -52,25 +52,31 @@ def test_the_meeting_is_found_and_the_maps_merged(report: dict[str, Any]) -> Non
     (pair,) = merge["pairs"]
     assert (pair["a"], pair["b"], pair["method"]) == ("r1", "r2", "meeting")
     assert pair["observations"]["a_sees_b_lidar"] > 10 and pair["observations"]["b_sees_a_lidar"] > 10
-    # Our estimate at the meeting: centimetres and tenths of a degree; the seed's filter alone is
-    # degrees off, since the rovers do not end exactly face to face (10 cm lateral offset).
-    assert pair["meeting_translation_error_m"] < 0.03
-    assert pair["meeting_rotation_error_deg"] < 0.5
-    assert pair["seed_kf"]["rotation_error_deg"] > 2.0 * pair["rotation_error_deg"]
+    # Our estimate at the meeting (the corrected trajectories' relation there): centimetres and
+    # tenths of a degree; the seed's filter alone is degrees off, since the rovers do not end
+    # exactly face to face (10 cm lateral offset).
+    at_meeting = pair["at_meeting"]
+    assert at_meeting["meeting_translation_error_m"] < 0.03
+    assert at_meeting["meeting_rotation_error_deg"] < 0.5
+    assert pair["seed_kf"]["rotation_error_deg"] > 2.0 * at_meeting["rotation_error_deg"]
     assert pair["sigma"]["yaw_deg"] < 1.0
-    # Against the aligned trajectories the error also holds each rover's own SLAM error at the
-    # meeting: it cannot exceed the meeting's own error plus both rovers' positions' errors and A's
-    # heading error over the distance between the two (B is placed from A's pose).
+    # Against the aligned trajectories the relation at the meeting also holds each rover's own
+    # SLAM error there: it cannot exceed the meeting's own error plus both rovers' positions'
+    # errors and A's heading error over the distance between the two (B is placed from A's pose).
     own = pair["slam_error_at_meeting"]
     assert set(own) == {"r1", "r2"}
     lever_m = pair["encounter"]["closest_uwb_m"] + 0.5
     bound = (
-        pair["meeting_translation_error_m"]
+        at_meeting["meeting_translation_error_m"]
         + own["r1"]["translation_m"]
         + own["r2"]["translation_m"]
         + math.radians(own["r1"]["rotation_deg"]) * lever_m
     )
-    assert pair["translation_error_m"] <= bound + 1e-3
+    assert at_meeting["translation_error_m"] <= bound + 1e-3
+    # The transform relates the maps as wholes (each SLAM trajectory laid onto its corrected one):
+    # against the aligned trajectories it is not held to the rovers' own errors at the meeting.
+    assert pair["translation_error_m"] < 0.03
+    assert pair["rotation_error_deg"] < 0.5
 
 
 def test_merged_cloud_spans_the_whole_corridor(report: dict[str, Any]) -> None:
@@ -103,8 +109,8 @@ def test_three_rovers_are_chained_through_their_pairwise_meetings(tmp_path: Path
     assert set(pairs) == {("r1", "r2"), ("r1", "r3")}
     assert "r2-r3" in merge["pair_failures"]
     for pair in pairs.values():
-        assert pair["meeting_translation_error_m"] < 0.05
-        assert pair["meeting_rotation_error_deg"] < 0.5
+        assert pair["at_meeting"]["meeting_translation_error_m"] < 0.05
+        assert pair["at_meeting"]["meeting_rotation_error_deg"] < 0.5
     # r1 passes the waiting r3 early in the survey: a meeting at any time, not only at the end.
     assert pairs[("r1", "r3")]["t"] < pairs[("r1", "r2")]["t"]
 
@@ -119,7 +125,7 @@ def test_joint_graph_ties_both_trajectories_and_merges_the_grids(
     assert joint["cost"]["final"] <= joint["cost"]["initial"]
     (pair,) = report["merge"]["pairs"]
     # The joint graph's relation at the meeting stays as good as the meeting estimate alone.
-    assert pair["meeting_translation_error_m"] < 0.03
+    assert pair["at_meeting"]["meeting_translation_error_m"] < 0.03
     assert pair["before_joint_graph"]["meeting_translation_error_m"] < 0.03
 
 

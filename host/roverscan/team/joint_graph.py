@@ -161,6 +161,16 @@ class JointGraph:
         moved = self.corrected[rover_id][:, :2] - self.chains[rover_id].initial[:, :2]
         return float(np.max(np.hypot(moved[:, 0], moved[:, 1]))) if len(moved) else 0.0
 
+    def map_relation(self, a: RoverMap, b: RoverMap) -> FloatArray:
+        """B's map frame in A's as the corrected trajectories relate the two maps as wholes: each
+        rover's SLAM trajectory laid rigidly onto its corrected one (``trajectory_fit``), the
+        relation of the two fits. Where the graph stretched a trajectory (the far UWB ranges along a
+        featureless corridor), the map's best rigid placement moves with the stretch, while the
+        relation at the meeting (``relation_at``) keeps the map pinned where the rovers met."""
+        fit_a = trajectory_fit(a.slam.poses, self.pose_at(a.rover_id)(a.slam.stamps))
+        fit_b = trajectory_fit(b.slam.poses, self.pose_at(b.rover_id)(b.slam.stamps))
+        return compose(inverse(fit_a), fit_b)
+
     def relation_at(self, a: RoverMap, b: RoverMap, stamp: float) -> FloatArray:
         """B's map frame in A's as the corrected trajectories place them at ``stamp``: B's SLAM
         pose there lands where the graph put B relative to A (what a meeting's transform means)."""
@@ -179,6 +189,18 @@ class JointGraph:
             "cost": {"initial": round(self.initial_cost, 2), "final": round(self.final_cost, 2)},
             "largest_correction_m": {r: round(self.largest_correction_m(r), 4) for r in self.chains},
         }
+
+
+def trajectory_fit(poses: FloatArray, onto: FloatArray) -> FloatArray:
+    """The rigid motion (x, y, yaw) that best lays the trajectory ``poses`` onto ``onto`` (the same
+    instants): the circular mean of the heading differences for the rotation (defined even for a
+    rover that hardly moves, where a fit of positions alone would turn freely), then the mean
+    position offset of the rotated positions."""
+    dyaw = onto[:, 2] - poses[:, 2]
+    yaw = math.atan2(float(np.mean(np.sin(dyaw))), float(np.mean(np.cos(dyaw))))
+    c, s = math.cos(yaw), math.sin(yaw)
+    offset = np.mean(onto[:, :2] - poses[:, :2] @ np.array([[c, s], [-s, c]]), axis=0)
+    return np.array([offset[0], offset[1], yaw])
 
 
 def keyframe_scans(rover: RoverMap) -> list[KeyframeScan]:

@@ -69,6 +69,8 @@ class PairMeeting:
     notes: list[str] = field(default_factory=list)
     # B's map frame in A's where the jointly optimised trajectories meet (None: no joint graph).
     joint_pose: FloatArray | None = None
+    # B's map frame in A's relating the two maps as wholes through the corrected trajectories.
+    map_pose: FloatArray | None = None
 
     def relation(self) -> MapRelation:
         """The meeting as an edge of the team graph."""
@@ -88,10 +90,11 @@ class PairMeeting:
                 "t_end": round(self.encounter.t_end, 3),
                 "closest_uwb_m": round(self.encounter.closest_m, 3),
             },
-            "transform": _pose_entry(self.final_pose if self.joint_pose is None else self.joint_pose),
+            "transform": _pose_entry(self.final_pose if self.map_pose is None else self.map_pose),
             "sigma": {"x_m": round(sx, 4), "y_m": round(sy, 4), "yaw_deg": round(math.degrees(syaw), 4)},
             "meeting_estimate": _pose_entry(self.estimate.pose),
             "before_joint_graph": _pose_entry(self.final_pose),
+            **({"at_meeting": _pose_entry(self.joint_pose)} if self.joint_pose is not None else {}),
             "uwb_bias_m": round(self.estimate.uwb_bias_m, 3),
             "residual_rms": round(self.estimate.residual_rms, 3),
             "observations": self.observations.counts(),
@@ -328,6 +331,7 @@ def combine_team(rover_maps: list[RoverMap]) -> SurveyMap:
             if meeting.a in joint.chains and meeting.b in joint.chains:
                 by_id = {m.rover_id: m for m in rover_maps}
                 meeting.joint_pose = joint.relation_at(by_id[meeting.a], by_id[meeting.b], meeting.stamp)
+                meeting.map_pose = joint.map_relation(by_id[meeting.a], by_id[meeting.b])
         clouds = [
             rebuilt_cloud(m, joint, placements[m.rover_id]) for m in rover_maps if m.rover_id in placements
         ]

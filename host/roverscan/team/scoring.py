@@ -24,6 +24,7 @@ from roverscan.scoring import true_poses_at
 from roverscan.session.records import GroundTruth, TruePath
 from roverscan.slam import SlamResult
 from roverscan.slam.se2 import compose, inverse, relative
+from roverscan.team.joint_graph import trajectory_fit
 from roverscan.team.observations import FloatArray
 
 
@@ -34,13 +35,7 @@ def world_from_map(slam: SlamResult, path: TruePath) -> FloatArray:
     that hardly moves, where a position-only alignment would turn freely); the translation then
     best lays the positions onto the true ones.
     """
-    truth = true_poses_at(path, slam.stamps)
-    dyaw = truth[:, 2] - slam.poses[:, 2]
-    yaw = math.atan2(float(np.mean(np.sin(dyaw))), float(np.mean(np.cos(dyaw))))
-    c, s = math.cos(yaw), math.sin(yaw)
-    rotated = slam.poses[:, :2] @ np.array([[c, s], [-s, c]])
-    translation = np.mean(truth[:, :2] - rotated, axis=0)
-    return np.array([translation[0], translation[1], yaw])
+    return trajectory_fit(slam.poses, true_poses_at(path, slam.stamps))
 
 
 def transform_errors(
@@ -70,7 +65,7 @@ def transform_errors(
 
 def score_merge(section: dict[str, Any], slams: dict[str, SlamResult], truth: GroundTruth) -> None:
     """Add the ground-truth errors to every ``merge.pairs`` entry (and to its ``seed_kf``,
-    ``meeting_estimate`` and ``before_joint_graph``)."""
+    ``meeting_estimate``, ``before_joint_graph`` and ``at_meeting``)."""
     for pair in section.get("pairs", []):
         a, b = pair["a"], pair["b"]
         if a not in truth.paths or b not in truth.paths or a not in slams or b not in slams:
@@ -80,7 +75,7 @@ def score_merge(section: dict[str, Any], slams: dict[str, SlamResult], truth: Gr
         pair.update(transform_errors(_pose(pair["transform"]), *args))
         if "seed_kf" in pair:
             pair["seed_kf"].update(transform_errors(_pose(pair["seed_kf"]["transform"]), *args))
-        for stage in ("meeting_estimate", "before_joint_graph"):
+        for stage in ("meeting_estimate", "before_joint_graph", "at_meeting"):
             if stage in pair:
                 pair[stage].update(transform_errors(_pose(pair[stage]), *args))
         pair["slam_error_at_meeting"] = {r: slam_error_at(slams[r], truth.paths[r], stamp) for r in (a, b)}
