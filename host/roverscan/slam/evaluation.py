@@ -41,6 +41,12 @@ SICK_LOG_CONFIG = SlamConfig(
     # 0.37° → 0.30°). A 2 mm translation floor as well broke ACES's loops (0.03 → 0.92 m), so that
     # floor stays at 5 mm.
     odometry_sigma_rotation_min_rad=0.001,
+    # The grid match of their 0.7 m steps is noisier than such odometry along the travel: a
+    # translation σ of 2 %/m instead of the rover's 5 %/m gave consecutive errors ACES 0.0318 →
+    # 0.0233 m, Freiburg 079 0.0136 → 0.0121 m (loops 0.050 → 0.039 and 0.0390 → 0.0386 m), and
+    # it still does with synthetic odometry 2.5× noisier (5 %/m, 3 % scale error: ACES 0.0344 →
+    # 0.0308, Freiburg 0.0139 → 0.0122 m). At 1 %/m ACES's loops failed (2.4 m; docs/slam.md).
+    odometry_sigma_translation_per_m=0.02,
     # Their noise does not grow with range: the loop ICP weighs every return alike (range weights
     # lost ACES's loops, 0.049 → 0.23 m; Freiburg 079 0.0390 → 0.0395 m).
     loop_range_weight_m=None,
