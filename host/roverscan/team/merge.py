@@ -398,6 +398,8 @@ def rebuilt_cloud(rover: RoverMap, joint: JointGraph, placement: FloatArray) -> 
 
 # Cloud points are looked up by cells of this size (m): the nearest scan pose of the cell's centre.
 NEAREST_POSE_CELL_M = 0.05
+# Up to this many cells (a 50 × 50 m extent) the occupied ones are found with a dense table.
+NEAREST_POSE_TABLE_CELLS = 1_000_000
 
 
 def _nearest_pose(positions: FloatArray, points: FloatArray) -> NDArray[np.intp]:
@@ -406,11 +408,22 @@ def _nearest_pose(positions: FloatArray, points: FloatArray) -> NDArray[np.intp]
     from scipy.spatial import cKDTree
 
     cells = np.floor(points / NEAREST_POSE_CELL_M).astype(np.int64)
-    cells -= cells.min(axis=0)
+    low = cells.min(axis=0)
+    cells -= low
     width = int(cells[:, 1].max()) + 1
     keys = cells[:, 0] * width + cells[:, 1]
-    unique, inverse_index = np.unique(keys, return_inverse=True)
-    origin = np.floor(points.min(axis=0) / NEAREST_POSE_CELL_M) * NEAREST_POSE_CELL_M
-    centres = origin + (np.column_stack([unique // width, unique % width]) + 0.5) * NEAREST_POSE_CELL_M
+    extent = int(keys.max()) + 1
+    if extent > NEAREST_POSE_TABLE_CELLS:
+        unique, inverse_index = np.unique(keys, return_inverse=True)
+    else:
+        # The occupied cells marked in a dense table of the cloud's extent (no sort of the points).
+        occupied = np.zeros(extent, dtype=bool)
+        occupied[keys] = True
+        unique = np.flatnonzero(occupied)
+    centres = (np.column_stack([unique // width, unique % width]) + low + 0.5) * NEAREST_POSE_CELL_M
     _, nearest = cKDTree(positions).query(centres)
-    return np.asarray(nearest, dtype=np.intp)[inverse_index]
+    if extent > NEAREST_POSE_TABLE_CELLS:
+        return np.asarray(nearest, dtype=np.intp)[inverse_index]
+    lookup = np.zeros(extent, dtype=np.intp)
+    lookup[unique] = nearest
+    return lookup[keys]

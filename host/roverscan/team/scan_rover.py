@@ -64,8 +64,9 @@ class ScanRoverDetector:
         times = scan.sample_times[ok]
         if angles.size < self.min_points + 2:
             return []
-        order = np.argsort(angles)
-        angles, ranges, times = angles[order], ranges[order], times[order]
+        if np.any(angles[1:] < angles[:-1]):
+            order = np.argsort(angles)
+            angles, ranges, times = angles[order], ranges[order], times[order]
         xy = np.column_stack([ranges * np.cos(angles), ranges * np.sin(angles)])
         step = np.diff(angles)
         gap = np.linalg.norm(np.diff(xy, axis=0), axis=1)
@@ -77,16 +78,15 @@ class ScanRoverDetector:
         max_step = 3.0 * float(np.median(step)) if step.size else 0.0
         found: list[tuple[float, float, float]] = []
         radius = self.diameter_m / 2.0
-        for s, e in zip(starts, ends, strict=True):
-            count = e - s
-            if count < self.min_points:
-                continue
-            near = float(ranges[s:e].min())
-            if near > self.max_range_m:
-                continue
-            chord = float(np.linalg.norm(xy[e - 1] - xy[s]))
-            if chord > self.diameter_m + self.width_margin_m:
-                continue
+        # Size, range and chord of every cluster at once; only the few that pass are looked at.
+        nearest = np.minimum.reduceat(ranges, starts)
+        chords = np.linalg.norm(xy[ends - 1] - xy[starts], axis=1)
+        keep = (
+            (ends - starts >= self.min_points)
+            & (nearest <= self.max_range_m)
+            & (chords <= self.diameter_m + self.width_margin_m)
+        )
+        for s, e, near in zip(starts[keep], ends[keep], nearest[keep].tolist(), strict=True):
             if not (
                 _clear_beyond(angles, ranges, s - 1, s, near, self.background_gap_m, max_step)
                 and _clear_beyond(angles, ranges, e, e - 1, near, self.background_gap_m, max_step)
