@@ -47,6 +47,14 @@ SICK_LOG_CONFIG = SlamConfig(
     # it still does with synthetic odometry 2.5× noisier (5 %/m, 3 % scale error: ACES 0.0344 →
     # 0.0308, Freiburg 0.0139 → 0.0122 m). At 1 %/m ACES's loops failed (2.4 m; docs/slam.md).
     odometry_sigma_translation_per_m=0.02,
+    # A beam that passed a cell clears it by 0.1 instead of Hector's 0.4 (a return still marks
+    # +2.2): their fans are 180 beams 1° apart reaching 25 m, whose polygon edges between far
+    # returns cut across the structure in between, pass by pass. Consecutive errors ACES 0.0233 →
+    # 0.0203 m, 0.39 → 0.34°, Freiburg 079 0.0121 → 0.0079 m, 0.29 → 0.24°, loops 0.039 → 0.040
+    # and 0.0386 → 0.0348 m; ACES's loops within 0.05 m with 4 of 5 odometry seeds, as before
+    # (−0.05: consecutive 0.019 m but 3 of 5; with 2.5× noisier odometry Freiburg 0.0122 →
+    # 0.0087 m). The map keeps a passing person's cells ~20 passes instead of ~5.
+    log_odds_free=-0.1,
     # Their noise does not grow with range: the loop ICP weighs every return alike (range weights
     # lost ACES's loops, 0.049 → 0.23 m; Freiburg 079 0.0390 → 0.0395 m).
     loop_range_weight_m=None,
