@@ -49,7 +49,7 @@ SICK_LOG_CONFIG = SlamConfig(
     odometry_sigma_translation_per_m=0.02,
     # A beam that passed a cell clears it by 0.1 instead of Hector's 0.4 (a return still marks
     # +2.2): their fans are 180 beams 1° apart reaching 25 m, whose polygon edges between far
-    # returns cut across the structure in between, pass by pass. Consecutive errors ACES 0.0233 →
+    # returns likely cut across the structure in between, pass by pass. Consecutive errors ACES 0.0233 →
     # 0.0203 m, 0.39 → 0.34°, Freiburg 079 0.0121 → 0.0079 m, 0.29 → 0.24°, loops 0.039 → 0.040
     # and 0.0386 → 0.0348 m; ACES's loops within 0.05 m with 4 of 5 odometry seeds, as before
     # (−0.05: consecutive 0.019 m but 3 of 5; with 2.5× noisier odometry Freiburg 0.0122 →
