@@ -8,8 +8,10 @@ by ``process_session``. One table lists every dimension the report scored agains
 (lengths in %, widths, heights and openings in cm; openings matched to the world's doors and
 windows by position) and the wall points' RMSE against the true faces, each marked against its
 target: length ≤ 0.2 %, width and height ≤ 1 cm, opening width and height ≤ 2 cm, wall RMSE
-≤ 1 cm. A summary per kind of figure over all runs follows (count within target, mean, standard
-deviation and largest error).
+≤ 1 cm (of the delivered cloud; each run's header line also gives it before the surface filter
+of ``roverscan.cloud.denoise`` and what the range noise alone puts on the wall points). A
+summary per kind of figure over all runs follows (count within target, mean, standard deviation
+and largest error).
 
 ``--cache DIR`` keeps the simulated sessions (DIR/WORLD-SEED/session) and reuses them, so a change
 of the processing is measured on the same recordings; ``--keep DIR`` keeps each run's products
@@ -203,10 +205,12 @@ def main() -> None:
             ate = report["rovers"][0].get("ate_rmse_m", float("nan"))
             t = report["timings_s"]
             noise = report["cloud"].get("wall_range_noise_rms_m", float("nan"))
+            as_built = report.get("quality", {}).get("wall_rmse_as_built_m", float("nan"))
             print(
                 f"# {world} seed {seed}: ATE {100 * ate:.1f} cm, processing CPU {cpu:.1f} s "
                 f"(segment {t.get('segment', 0):.1f} s, measure {t.get('measure', 0):.1f} s wall), "
-                f"wall points' range noise alone {100 * noise:.2f} cm rms",
+                f"wall points' range noise alone {100 * noise:.2f} cm rms, "
+                f"wall RMSE before the surface filter {100 * as_built:.2f} cm",
                 flush=True,
             )
             figures += report_figures(world, seed, report)

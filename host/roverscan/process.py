@@ -88,6 +88,9 @@ class SurveyMap:
     merge: TeamMerge | None = None
     # The plane kind of every cloud point ('wall', 'floor', …, '' for none), set by write_products.
     point_kinds: np.ndarray | None = None
+    # The delivered (exported) points when they differ from ``cloud.points`` (the surface filter
+    # of ``roverscan.cloud.denoise``), set by write_products.
+    delivered_points: np.ndarray | None = None
     # The team's merged 2D map in the survey frame (None: the reference rover's own grid is it).
     grid: OccupancyGrid | None = None
     # Each placed rover's scan poses in the survey frame (after the joint graph), for the map figure.
@@ -147,6 +150,9 @@ def write_products(
 
     sections = write_survey_products(survey, out_dir, timer, progress, title)
     survey.point_kinds = sections.pop("point_kinds")
+    delivered = sections.pop("points")
+    sections.pop("raw_points")
+    survey.delivered_points = None if delivered is survey.cloud.points else delivered
     return sections
 
 
@@ -268,14 +274,28 @@ def wall_quality(survey: SurveyMap, truth: GroundTruth) -> dict[str, Any]:
         world = load_world(truth.world)
     except RoverscanError as exc:
         return {"not_scored": f"world {truth.world!r} cannot be loaded: {exc}"}
-    walls = survey.cloud.points[survey.point_kinds == "wall"]
-    if len(walls) == 0:
+    is_wall = survey.point_kinds == "wall"
+    if not is_wall.any():
         return {"not_scored": "no point was labelled wall"}
+    delivered = survey.cloud.points if survey.delivered_points is None else survey.delivered_points
     try:
-        err = wall_cloud_error(walls, reference.slam.stamps, reference.slam.poses, path, world)
+        err = wall_cloud_error(delivered[is_wall], reference.slam.stamps, reference.slam.poses, path, world)
+        raw: dict[str, float] = {}
+        if survey.delivered_points is not None:
+            as_built = wall_cloud_error(
+                survey.cloud.points[is_wall], reference.slam.stamps, reference.slam.poses, path, world
+            )
+            raw = {
+                "wall_rmse_as_built_m": round(as_built.rmse_m, 5),
+                "wall_median_as_built_m": round(as_built.median_m, 5),
+            }
     except ValueError as exc:
         return {"not_scored": str(exc)}
-    return {**err.summary(), "frame": "survey frame aligned to the world as for the reference rover's ATE"}
+    return {
+        **err.summary(),
+        **raw,
+        "frame": "survey frame aligned to the world as for the reference rover's ATE",
+    }
 
 
 def plain_json(value: object) -> object:

@@ -19,6 +19,7 @@ from roverscan.progress import ProgressCallback
 
 if TYPE_CHECKING:
     from roverscan.cloud.build import Cloud
+    from roverscan.cloud.denoise import DenoiseResult
     from roverscan.process import StageTimer, SurveyMap
     from roverscan.segment.planes import Segmentation
 
@@ -50,10 +51,41 @@ def wall_range_noise(cloud: Cloud, segmentation: Segmentation) -> dict[str, floa
     return {"wall_range_noise_rms_m": round(float(np.sqrt(np.mean(across**2))), 5)}
 
 
+def denoise_cloud(cloud: Cloud, segmentation: Segmentation) -> DenoiseResult:
+    """The cloud's points with the range noise of every wall, floor and ceiling averaged out
+    along the surface (``roverscan.cloud.denoise``); needs the cloud's range σ."""
+    from roverscan.cloud.denoise import denoise_surfaces
+    from roverscan.segment.planes import PlaneKind
+
+    if cloud.range_sigma_m is None:
+        raise ValueError("the cloud carries no range sigma")
+    surfaces = [PlaneKind.WALL, PlaneKind.FLOOR, PlaneKind.CEILING]
+    chosen = np.array([i for i, p in enumerate(segmentation.planes) if p.kind in surfaces], dtype=np.int64)
+    return denoise_surfaces(
+        cloud.points,
+        segmentation.labels,
+        np.array([p.normal for p in segmentation.planes]),
+        np.array([p.offset_m for p in segmentation.planes]),
+        cloud.range_sigma_m,
+        planes=chosen,
+    )
+
+
 def write_survey_products(
-    survey: SurveyMap, out_dir: Path, timer: StageTimer, progress: ProgressCallback, title: str
+    survey: SurveyMap,
+    out_dir: Path,
+    timer: StageTimer,
+    progress: ProgressCallback,
+    title: str,
+    denoise: bool = True,
 ) -> dict[str, Any]:
-    """Every product of the survey map into ``out_dir``; returns the report's sections."""
+    """Every product of the survey map into ``out_dir``; returns the report's sections.
+
+    With ``denoise`` (and a cloud that carries each point's range σ) the exported cloud, views,
+    colours and virtual scans are of the surface-filtered points (``denoise_cloud``); segmentation
+    and every dimension are of the points as built, which the sections also return
+    (``raw_points``) for scoring.
+    """
     from roverscan.cloud.colour import colour_points
     from roverscan.cloud.virtual_scans import virtual_scans
     from roverscan.export.ifc import write_ifc
@@ -92,6 +124,14 @@ def write_survey_products(
     measurements = Measurements(
         list(overall) + list(space_dims) + list(opening_dims), {**overall.missing, **space_dims.missing}
     )
+    raw_points = points
+    denoised = None
+    if denoise and cloud.range_sigma_m is not None and segmentation.planes:
+        # The delivered cloud: each surface's range noise averaged out along it (the dimensions
+        # above are measured on the points as built); ``cloud.denoised`` in the report.
+        with timer.run("denoise"):
+            denoised = denoise_cloud(cloud, segmentation)
+        points = denoised.points
     if not spaces:
         not_produced["spaces"] = "no free region of the 2D map is large enough to be a room or corridor"
     dimensions = [
@@ -233,10 +273,13 @@ def write_survey_products(
             "file": "cloud.ply",
             "frame": f"{survey.reference}/map",
             **wall_range_noise(cloud, segmentation),
+            **({"denoised": denoised.summary()} if denoised is not None else {}),
         },
         "not_produced": not_produced,
         "products": [*products, "report.html"],
         "point_kinds": kinds,  # not for report.json: the plane kind per point, for scoring
+        "points": points,  # not for report.json: the delivered points, for scoring
+        "raw_points": raw_points,  # not for report.json: the points as built, for scoring
     }
     if segmentation.reason:
         warnings.append(f"segmentation: {segmentation.reason}")

@@ -100,6 +100,22 @@ class SegmentationParams:
     min_row_share: float = 0.6
     row_scatter_m: float = 0.1
     max_row_failures: int = 8
+    # A wall's final fit keeps only the points whose distance from it is within this many of their
+    # own σ across it (datasheet range σ · |cos incidence|, ``Cloud.range_sigma_m`` and
+    # ``Cloud.view``), that σ taken no smaller than consistency_floor_m: a far face's plane can
+    # hold precise returns of something else inside its band (a door's jamb faces, swept from
+    # near, spanning the wall's thickness behind it), which pull it off the face they are not on.
+    consistent_fit: bool = True
+    shared_edge_margin_m: float = 0.2  # a plane shares the points in its band this far beyond its extent
+    # Parallel wall planes seen from the same side, overlapping along the wall and no further apart
+    # than this many times their points' spread across them (robust σ, both at least
+    # same_surface_min_sigma_m), are one far face whose range noise RANSAC cut into slices.
+    merge_same_surface: bool = True
+    same_surface_k: float = 2.0
+    same_surface_min_sigma_m: float = 0.01
+    same_surface_max_m: float = 0.15
+    consistency_k: float = 3.0
+    consistency_floor_m: float = 0.01
     seed: int = 0
 
 
@@ -514,8 +530,35 @@ def _fit_fragment(points: FloatArray, fit: IndexArray, plumb: bool) -> tuple[Flo
     return normal, float(points[fit].mean(axis=0) @ normal)
 
 
+def _consistent_with_sigma(
+    points: FloatArray,
+    own: IndexArray,
+    sigma: FloatArray,
+    view: FloatArray | None,
+    plumb: bool,
+    params: SegmentationParams,
+) -> tuple[IndexArray, FloatArray, float]:
+    """The points of ``own`` that lie within ``consistency_k`` of their own σ across the plane fitted
+    to them (iterated; at least ``consistency_floor_m``), and that plane (normal, offset)."""
+    normal, offset = _fit_fragment(points, own, plumb)
+    fit = own
+    for _ in range(5):
+        limit = params.consistency_k * np.maximum(sigma[own], params.consistency_floor_m)
+        keep = own[np.abs(points[own] @ normal - offset) <= limit]
+        if len(keep) < 3 or (len(keep) == len(fit) and np.array_equal(keep, fit)):
+            break
+        fit = keep
+        normal, offset = _fit_fragment(points, fit, plumb)
+    return fit, normal, offset
+
+
 def _refit_unambiguous(
-    points: FloatArray, fragments: list[_Fragment], kinds: list[PlaneKind], params: SegmentationParams
+    points: FloatArray,
+    fragments: list[_Fragment],
+    kinds: list[PlaneKind],
+    params: SegmentationParams,
+    range_sigma: FloatArray | None = None,
+    view: FloatArray | None = None,
 ) -> None:
     """Final least-squares fit of every plane on the points that lie near it and near no other plane.
 
@@ -534,9 +577,24 @@ def _refit_unambiguous(
         sigma = 1.4826 * float(np.median(residual))
         bands.append(float(np.clip(3.0 * sigma, params.min_band_m, params.max_band_m)))
     near = np.zeros(len(points), dtype=np.int16)
-    for f, band in zip(fragments, bands, strict=True):
-        if not f.horizontal_row:
-            near += np.abs(points @ f.normal - f.offset) < band
+    for f, kind, band in zip(fragments, kinds, bands, strict=True):
+        if f.horizontal_row:
+            continue
+        inside = np.flatnonzero(np.abs(points @ f.normal - f.offset) < band)
+        # Only where the plane is: within its members' extent along its axes, plus a margin. A
+        # plane that is no surface (the scanner's height, a strip of horizontal-lidar returns
+        # that RANSAC drew through the corridor) would otherwise take every horizontal-lidar
+        # return of every wall out of that wall's fit.
+        axes, extent = _axes_and_extent(points[f.members], f.normal, kind)
+        uv = points[inside] @ axes.T
+        margin = params.shared_edge_margin_m
+        within = (
+            (uv[:, 0] >= extent[0] - margin)
+            & (uv[:, 0] <= extent[1] + margin)
+            & (uv[:, 1] >= extent[2] - margin)
+            & (uv[:, 1] <= extent[3] + margin)
+        )
+        near[inside[within]] += 1
     for f, kind, band in zip(fragments, kinds, bands, strict=True):
         if f.horizontal_row:
             continue
@@ -544,6 +602,79 @@ def _refit_unambiguous(
         if len(own) >= 3:
             f.fit = own
             f.normal, f.offset = _fit_fragment(points, own, kind == PlaneKind.WALL and params.plumb_walls)
+            if range_sigma is not None and kind == PlaneKind.WALL and params.consistent_fit:
+                f.fit, f.normal, f.offset = _consistent_with_sigma(
+                    points, own, range_sigma, view, params.plumb_walls, params
+                )
+
+
+def _robust_sigma(points: FloatArray, f: _Fragment) -> float:
+    distance = points[f.members] @ f.normal - f.offset
+    return 1.4826 * float(np.median(np.abs(distance - np.median(distance))))
+
+
+def _merge_same_surface(
+    points: FloatArray,
+    view: FloatArray | None,
+    fragments: list[_Fragment],
+    kinds: list[PlaneKind],
+    params: SegmentationParams,
+) -> None:
+    """Merge parallel wall planes that are slices of one far face.
+
+    A face seen only from 5–8 m is a layer of returns ±5–8 cm thick; RANSAC (3 cm) and the
+    refined band (at most 8 cm) cut it into two or three parallel planes a band apart, each
+    holding one tail of the layer and lying off the face by several centimetres. Two wall planes
+    are one face when their normals are within ``merge_angle_deg``, they overlap along the wall,
+    both are noisy (robust σ ≥ ``same_surface_min_sigma_m``), their offsets differ by at most
+    ``same_surface_k`` times the quadratic sum of their σ (and ``same_surface_max_m``) and, when
+    the cloud carries view vectors, most points of both were seen from the same side (the two
+    faces of a partition are seen from opposite sides and never merged).
+    """
+    cos_limit = np.cos(np.radians(params.merge_angle_deg))
+    stats: dict[int, tuple[float, float]] = {}  # id(fragment) -> (robust σ, share seen from the front)
+
+    def stat(f: _Fragment) -> tuple[float, float]:
+        if id(f) not in stats:
+            front = float(np.mean(view[f.members] @ f.normal > 0.0)) if view is not None else 1.0
+            stats[id(f)] = (_robust_sigma(points, f), front)
+        return stats[id(f)]
+
+    merged = True
+    while merged:
+        merged = False
+        walls = [i for i, k in enumerate(kinds) if k == PlaneKind.WALL and not fragments[i].horizontal_row]
+        for ai, i in enumerate(walls):
+            for j in walls[ai + 1 :]:
+                a, b = fragments[i], fragments[j]
+                cos = float(a.normal @ b.normal)
+                if cos < cos_limit:
+                    continue
+                (sigma_a, front_a), (sigma_b, front_b) = stat(a), stat(b)
+                if min(sigma_a, sigma_b) < params.same_surface_min_sigma_m:
+                    continue
+                if (front_a - 0.5) * (front_b - 0.5) <= 0.0:
+                    continue  # seen from opposite sides: the two faces of one wall
+                ca, cb = points[a.fit].mean(axis=0), points[b.fit].mean(axis=0)
+                gap = max(abs(float(cb @ a.normal) - a.offset), abs(float(ca @ b.normal) - b.offset))
+                limit = params.same_surface_k * float(np.hypot(sigma_a, sigma_b))
+                if gap > min(limit, params.same_surface_max_m):
+                    continue
+                u = np.cross(UP, a.normal)
+                u /= np.linalg.norm(u)
+                ua, ub = points[a.members] @ u, points[b.members] @ u
+                if min(ua.max(), ub.max()) - max(ua.min(), ub.min()) <= 0.0:
+                    continue
+                fit = np.concatenate([a.fit, b.fit])
+                normal = _orient(fit_plane(points[fit], plumb=params.plumb_walls)[0])
+                members = np.concatenate([a.members, b.members])
+                fragments[i] = _Fragment(normal, float(points[fit].mean(axis=0) @ normal), fit, members)
+                del fragments[j]
+                del kinds[j]
+                merged = True
+                break
+            if merged:
+                break
 
 
 def _split_by_view(
@@ -648,7 +779,9 @@ def segment_planes(
     if view is not None and params.split_by_view:
         _split_by_view(p, view, fragments, kinds, params)
 
-    _refit_unambiguous(p, fragments, kinds, params)
+    if params.merge_same_surface:
+        _merge_same_surface(p, view, fragments, kinds, params)
+    _refit_unambiguous(p, fragments, kinds, params, range_sigma, view)
     planes: list[Plane] = []
     order = sorted(range(len(fragments)), key=lambda i: -len(fragments[i].members))
     for i in order:

@@ -1,0 +1,71 @@
+"""The surface filter averages each plane's range noise along the surface, weighted by σ."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from roverscan.cloud.denoise import DenoiseParams, denoise_surfaces
+
+
+def wall(rng: np.random.Generator, n: int, sigma: float, bump: float = 0.0) -> np.ndarray:
+    """Points of the wall x = 0 (4 × 3 m) with noise ``sigma`` along x; a step of ``bump`` at y > 2."""
+    y, z = rng.uniform(0.0, 4.0, n), rng.uniform(0.0, 3.0, n)
+    return np.column_stack([rng.normal(0.0, sigma, n) + bump * (y > 2.0), y, z])
+
+
+def test_a_far_face_s_noise_is_averaged_and_a_step_wider_than_the_window_stays() -> None:
+    rng = np.random.default_rng(3)
+    points = wall(rng, 40_000, 0.05, bump=0.10)
+    labels = np.zeros(len(points), dtype=np.int64)
+    result = denoise_surfaces(
+        points,
+        labels,
+        np.array([[1.0, 0.0, 0.0]]),
+        np.array([0.05]),
+        np.full(len(points), 0.05),
+        DenoiseParams(window_m=0.25),
+    )
+    y, x = points[:, 1], result.points[:, 0]
+    low, high = y < 1.8, y > 2.2  # outside the window around the step
+    assert abs(float(np.median(x[low]))) < 0.005
+    assert abs(float(np.median(x[high])) - 0.10) < 0.005  # the 10 cm step is kept ...
+    spread = 1.4826 * float(np.median(np.abs(x[low] - np.median(x[low]))))
+    assert spread < 0.01  # ... and the 5 cm noise is not
+    assert 1.4826 * float(np.median(np.abs(points[low, 0]))) > 0.045
+    np.testing.assert_array_equal(result.points[:, 1:], points[:, 1:])  # moved across the plane only
+
+
+def test_precise_points_outweigh_far_ones_and_points_off_their_plane_do_not_move() -> None:
+    rng = np.random.default_rng(4)
+    far = wall(rng, 20_000, 0.05)
+    near = wall(rng, 2_000, 0.0005)
+    off = wall(rng, 300, 0.0005) + np.array([0.08, 0.0, 0.0])  # precise, 8 cm behind: another face
+    points = np.vstack([far, near, off])
+    sigma = np.concatenate([np.full(len(far), 0.05), np.full(len(near) + len(off), 0.0005)])
+    labels = np.zeros(len(points), dtype=np.int64)
+    result = denoise_surfaces(points, labels, np.array([[1.0, 0.0, 0.0]]), np.array([0.0]), sigma)
+    moved = result.points[:, 0]
+    assert np.abs(moved[len(far) : len(far) + len(near)]).max() < 0.002  # the near points stay
+    assert np.mean(np.abs(moved[: len(far)]) < 0.005) > 0.99  # the far ones join them
+    np.testing.assert_array_equal(result.points[-len(off) :], off)  # inconsistent: left alone
+
+
+def test_points_on_no_plane_and_planes_not_chosen_are_left_as_they_are() -> None:
+    rng = np.random.default_rng(5)
+    points = wall(rng, 5_000, 0.05)
+    labels = np.where(np.arange(len(points)) % 2 == 0, 0, -1).astype(np.int64)
+    result = denoise_surfaces(
+        points, labels, np.array([[1.0, 0.0, 0.0]]), np.array([0.0]), np.full(len(points), 0.05)
+    )
+    np.testing.assert_array_equal(result.points[labels == -1], points[labels == -1])
+    assert 0.99 * np.count_nonzero(labels == 0) < result.moved <= np.count_nonzero(labels == 0)
+    none = denoise_surfaces(
+        points,
+        labels,
+        np.array([[1.0, 0.0, 0.0]]),
+        np.array([0.0]),
+        np.full(len(points), 0.05),
+        planes=np.zeros(0, dtype=np.int64),
+    )
+    np.testing.assert_array_equal(none.points, points)
+    assert none.moved == 0

@@ -1,0 +1,51 @@
+"""A far face cut into parallel slices by RANSAC is one plane again, at the face; and a plane that
+is no surface does not take the walls' points out of their fits."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from roverscan.cloud.build import Cloud, PointSource
+from roverscan.segment.planes import PlaneKind, SegmentationParams, segment_planes
+
+
+def far_face(rng: np.random.Generator, n: int, sigma: float, x0: float, towards: float) -> tuple:
+    pts = np.column_stack(
+        [x0 + rng.normal(0.0, sigma, n), rng.uniform(0.0, 6.0, n), rng.uniform(0.0, 3.0, n)]
+    )
+    return pts, np.tile([towards, 0.0, 0.0], (n, 1))
+
+
+def cloud_of(parts: list[tuple], sigma: list[float]) -> Cloud:
+    points = np.vstack([p for p, _ in parts])
+    view = np.vstack([v for _, v in parts])
+    sig = np.concatenate([np.full(len(p), s) for (p, _), s in zip(parts, sigma, strict=True)])
+    return Cloud(
+        points,
+        np.full(len(points), PointSource.VERTICAL, np.uint8),
+        np.ones(len(points), np.int64),
+        0.02,
+        len(points),
+        view,
+        sig,
+    )
+
+
+def test_slices_of_one_far_face_are_merged_and_lie_on_the_face() -> None:
+    rng = np.random.default_rng(7)
+    cloud = cloud_of([far_face(rng, 30_000, 0.07, 0.0, -1.0)], [0.07])
+    merged = segment_planes(cloud).of_kind(PlaneKind.WALL)
+    sliced = segment_planes(cloud, SegmentationParams(merge_same_surface=False)).of_kind(PlaneKind.WALL)
+    assert len(sliced) >= 2  # 7 cm of noise against a 3 cm RANSAC threshold and an 8 cm band
+    assert len(merged) == 1
+    assert abs(float(merged[0].centroid[0])) < 0.01
+    assert max(abs(float(w.centroid[0])) for w in sliced) > 0.03
+
+
+def test_the_two_faces_of_a_partition_seen_from_both_sides_stay_two_planes() -> None:
+    rng = np.random.default_rng(8)
+    parts = [far_face(rng, 20_000, 0.05, 0.0, -1.0), far_face(rng, 20_000, 0.05, 0.15, 1.0)]
+    walls = segment_planes(cloud_of(parts, [0.05, 0.05])).of_kind(PlaneKind.WALL)
+    big = sorted(float(w.centroid[0]) for w in walls if len(w.inliers) > 5_000)
+    assert len(big) == 2
+    assert abs(big[0]) < 0.02 and abs(big[1] - 0.15) < 0.02
