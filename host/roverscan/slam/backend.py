@@ -21,6 +21,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 from numpy.typing import NDArray
+from scipy.sparse import coo_matrix
+from scipy.sparse.csgraph import dijkstra
 from scipy.spatial import cKDTree
 
 from roverscan.slam.config import SlamConfig
@@ -28,6 +30,7 @@ from roverscan.slam.loops import (
     LoopSearchSettings,
     Submap,
     match_loop,
+    match_loop_wide,
     scan_normals,
     submap_normals,
     submap_points,
@@ -43,6 +46,15 @@ _SUBMAP_CACHE = 64
 # A loop saying the newest keyframe is off by this much heading is corrected at once (as the
 # translation by ``map_rebuild_correction_m``), matching the front end's map-rebuild threshold.
 _URGENT_TURN_RAD = float(np.radians(0.5))
+# The front end's drift grows with the path between two keyframes that no loop shortens: the loop
+# search window grows with it (m and rad per m of that path, up to the maxima) where it would
+# exceed the configured window, and the candidates' radius with it. On ACES the front end alone
+# was 5.2 m and 13° off after the first 166 m (at d91a1fc): beyond a ±2 m search, so whether its
+# first big loop closed was luck (loops within 0.05 m with 5 of 9 odometry seeds, now 9 of 9).
+_DRIFT_PER_M = 0.035
+_DRIFT_RAD_PER_M = 0.002
+_WIDE_WINDOW_MAX_M = 8.0
+_WIDE_WINDOW_MAX_RAD = 0.5
 
 
 def turn_during_scan(
@@ -160,8 +172,19 @@ class KeyframeGraph:
             return False
         window = (c.loop_tracking_window_m, c.loop_tracking_window_rad) if tracking else None
         distance = np.hypot(*(poses[: older + 1, :2] - poses[node, :2]).T)
+        # Each candidate's search window grows with the drift the front end can have gathered
+        # between it and the new keyframe: the shortest path between them through the graph,
+        # accepted loops counted as shortcuts. The candidates' radius grows with the window.
+        windows_m = np.full(older + 1, c.loop_window_m)
+        windows_rad = np.full(older + 1, c.loop_window_rad)
+        if not tracking:
+            unclosed = self._unclosed_path(node)[: older + 1]
+            windows_m = np.maximum(windows_m, np.minimum(_DRIFT_PER_M * unclosed, _WIDE_WINDOW_MAX_M))
+            windows_rad = np.maximum(
+                windows_rad, np.minimum(_DRIFT_RAD_PER_M * unclosed, _WIDE_WINDOW_MAX_RAD)
+            )
         order = np.argsort(distance)
-        order = order[distance[order] <= c.loop_search_radius_m]
+        order = order[distance[order] <= c.loop_search_radius_m + windows_m[order] - c.loop_window_m]
         usable = np.array(self.loop_usable[: older + 1], dtype=bool)
         order = order[usable[order]]
         tried: list[int] = []
@@ -174,7 +197,16 @@ class KeyframeGraph:
                 continue
             tried.append(int(candidate))
             submap = self._submap(int(candidate), poses)
-            match = match_loop(submap, self.points[node], relative(poses[candidate], poses[node]), window)
+            guess = relative(poses[candidate], poses[node])
+            if window is None:
+                match = match_loop_wide(
+                    submap,
+                    self.points[node],
+                    guess,
+                    (float(windows_m[candidate]), float(windows_rad[candidate])),
+                )
+            else:
+                match = match_loop(submap, self.points[node], guess, window)
             if match is None:
                 self.rejected_candidates += 1
                 continue
@@ -279,6 +311,19 @@ class KeyframeGraph:
         )
 
     # --- internals ---
+    def _unclosed_path(self, node: int) -> FloatArray:
+        """Every keyframe's shortest path (m) to ``node`` along the keyframe chain, an accepted
+        loop taken as a shortcut of no length."""
+        count = node + 1
+        steps = np.maximum(np.diff(np.array(self.travelled[:count])), 1e-6)
+        chain = np.arange(count - 1)
+        loops = [(lc.candidate, lc.query) for lc in self.loops if lc.query < count]
+        rows = np.concatenate([chain, np.array([a for a, _ in loops], dtype=np.intp)])
+        cols = np.concatenate([chain + 1, np.array([b for _, b in loops], dtype=np.intp)])
+        weights = np.concatenate([steps, np.full(len(loops), 1e-6)])
+        graph = coo_matrix((weights, (rows, cols)), shape=(count, count)).tocsr()
+        return np.asarray(dijkstra(graph, directed=False, indices=node))
+
     def _optimize(self, max_iterations: int) -> None:
         self.graph.optimize(max_iterations=max_iterations)
         self.optimizations += 1

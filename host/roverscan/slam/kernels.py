@@ -770,6 +770,58 @@ def _point_correlation(
     return scores
 
 
+def _cell_correlation(
+    scan: FloatArray,
+    x: float,
+    y: float,
+    yaw: float,
+    field: NDArray[np.float32],
+    origin_x: float,
+    origin_y: float,
+    resolution: float,
+    half: int,
+) -> NDArray[np.float32]:
+    """point_correlation with the returns that fall into the same field cell counted once, with
+    their number as weight: the same scores (to rounding), with the window read once per cell —
+    near walls several returns share a 0.1 m cell (a 360-beam scan's returns are closer than
+    that within 5.7 m)."""
+    count = scan.shape[0]
+    c = math.cos(yaw)
+    s = math.sin(yaw)
+    size = 2 * half + 1
+    field_rows, field_cols = field.shape
+    keys = np.empty(count, dtype=np.int64)
+    for i in range(count):
+        col = math.floor((x + c * scan[i, 0] - s * scan[i, 1] - origin_x) / resolution)
+        row = math.floor((y + s * scan[i, 0] + c * scan[i, 1] - origin_y) / resolution)
+        # Rows and columns shifted to be non-negative for any scan within 2^20 cells of the field.
+        keys[i] = (row + (1 << 20)) * (1 << 22) + (col + (1 << 20))
+    keys = np.sort(keys)
+    sums = np.zeros((size, size))
+    i = 0
+    while i < count:
+        j = i + 1
+        while j < count and keys[j] == keys[i]:
+            j += 1
+        weight = float(j - i)
+        row = keys[i] // (1 << 22) - (1 << 20)
+        col = keys[i] % (1 << 22) - (1 << 20)
+        for a in range(size):
+            r = row - half + a
+            if r < 0 or r >= field_rows:
+                continue
+            for b in range(size):
+                q = col - half + b
+                if 0 <= q < field_cols:
+                    sums[a, b] += weight * field[r, q]
+        i = j
+    scores = np.empty((size, size), dtype=np.float32)
+    for a in range(size):
+        for b in range(size):
+            scores[a, b] = sums[a, b] / count
+    return scores
+
+
 if AVAILABLE:
     # Compiled in dependency order: the level loop calls the compiled Hessian and wrap.
     _hessian = njit(cache=True, nogil=True)(_hessian)
@@ -788,6 +840,7 @@ if AVAILABLE:
     _loop_icp = njit(cache=True, nogil=True)(_loop_icp)
     _point_image = njit(cache=True, nogil=True)(_point_image)
     _point_correlation = njit(cache=True, nogil=True)(_point_correlation)
+    _cell_correlation = njit(cache=True, nogil=True)(_cell_correlation)
 hessian_kernel = _hessian
 update_cells = _update_cells
 fan_outline = _fan_outline
@@ -802,3 +855,4 @@ refine_point_to_line = _refine_point_to_line
 loop_icp = _loop_icp
 point_image = _point_image
 point_correlation = _point_correlation
+cell_correlation = _cell_correlation

@@ -37,11 +37,17 @@ FloatArray = NDArray[np.float64]
 _ICP_STAGE_DISTANCES_M = (0.15, 0.05)
 # A return this close to the submap after the ICP is an inlier (m).
 _INLIER_DISTANCE_M = 0.05
-# Search windows up to ±this many cells are scored at the returns only (kernels.point_correlation);
+# Search windows up to ±this many cells are scored at the returns only (kernels.cell_correlation:
+# the returns sharing a field cell read the window once, weighted by their number);
 # wider ones by correlating the scan's whole point image with the field (cv2.matchTemplate), whose
 # cost grows less with the window. Measured (CPU, same searches): the simulated academic block's
 # 44 searches (±0.3 m and ±1 m) 95 → 10 ms; 300 of Freiburg 079's (191 of them ±2 m) 800 → 560 ms.
 _POINTWISE_MAX_HALF_CELLS = 25
+# A search window wider than the settings' (the front end travelled far since the last loop) is
+# first searched on a coarse field: cells and σ of this size (m), its peak within this share of
+# the best elsewhere (farther than _COARSE_EXCLUSION_M) refused as ambiguous.
+_COARSE_RESOLUTION_M = 0.3
+_COARSE_EXCLUSION_M = 1.0
 
 
 @dataclass(frozen=True)
@@ -107,6 +113,7 @@ class Submap:
         distance = cv2.distanceTransform(occupied, cv2.DIST_L2, 5) * res
         self.field = np.exp(-0.5 * (distance / settings.field_sigma_m) ** 2).astype(np.float32)
         self._field_origin = (float(self.origin[0]), float(self.origin[1]))
+        self._coarse: tuple[float, NDArray[np.float32], tuple[float, float]] | None = None
         self.points = np.ascontiguousarray(points, dtype=np.float64)
         self._tree: cKDTree | None = None
         if normals is None:
@@ -147,7 +154,7 @@ class Submap:
             yaw = guess[2] + k * s.angle_step_rad
             scores: NDArray[np.floating[Any]]
             if kernels.AVAILABLE and half <= _POINTWISE_MAX_HALF_CELLS:
-                scores = kernels.point_correlation(
+                scores = kernels.cell_correlation(
                     scan, float(guess[0]), float(guess[1]), yaw, self.field, *self._field_origin, res, half
                 )
             else:
@@ -169,6 +176,51 @@ class Submap:
         runner_up = 0.0
         for top, pose, elsewhere in peaks:
             far = float(np.hypot(*(pose[:2] - best_pose[:2]))) > s.peak_exclusion_m
+            runner_up = max(runner_up, top if far else elsewhere)
+        return best_pose, best_score, runner_up
+
+    def coarse_search(
+        self, scan: FloatArray, guess: FloatArray, window_m: float, window_rad: float
+    ) -> tuple[FloatArray, float, float]:
+        """Best pose of ``scan`` within ±``window_m`` / ±``window_rad`` of ``guess`` on a coarse
+        likelihood field (_COARSE_RESOLUTION_M cells and σ), its mean field score and the best
+        score farther than _COARSE_EXCLUSION_M from it — the start of a fine search when the
+        guess may be metres off."""
+        res = _COARSE_RESOLUTION_M
+        if self._coarse is None or self._coarse[0] < window_m:
+            margin = window_m + 1.0
+            origin = self.points.min(axis=0) - margin
+            size = np.ceil((self.points.max(axis=0) + margin - origin) / res).astype(int) + 1
+            cells = np.floor((self.points - origin) / res).astype(np.intp)
+            occupied = np.full((size[1], size[0]), 255, dtype=np.uint8)
+            occupied[cells[:, 1], cells[:, 0]] = 0
+            distance = cv2.distanceTransform(occupied, cv2.DIST_L2, 5) * res
+            field = np.exp(-0.5 * (distance / res) ** 2).astype(np.float32)
+            self._coarse = (window_m, field, (float(origin[0]), float(origin[1])))
+        _, field, origin_xy = self._coarse
+        half = round(window_m / res)
+        steps = round(window_rad / self.settings.angle_step_rad)
+        exclusion = int(np.ceil(_COARSE_EXCLUSION_M / res))
+        scan = np.ascontiguousarray(scan, dtype=np.float64)
+        best_score, best_pose, runner_up = -1.0, guess.copy(), 0.0
+        peaks: list[tuple[float, FloatArray, float]] = []
+        for k in range(-steps, steps + 1):
+            yaw = guess[2] + k * self.settings.angle_step_rad
+            if kernels.AVAILABLE:
+                scores = kernels.cell_correlation(
+                    scan, float(guess[0]), float(guess[1]), yaw, field, *origin_xy, res, half
+                )
+            else:
+                scores = _pointwise_scores(scan, guess, yaw, field, origin_xy, res, half)
+            _, top, _, (col, row) = cv2.minMaxLoc(scores)
+            pose = np.array([guess[0] + (col - half) * res, guess[1] + (row - half) * res, yaw])
+            scores[
+                max(row - exclusion, 0) : row + exclusion + 1, max(col - exclusion, 0) : col + exclusion + 1
+            ] = 0
+            peaks.append((float(top), pose, float(scores.max())))
+        best_score, best_pose, _ = max(peaks, key=lambda peak: peak[0])
+        for top, pose, elsewhere in peaks:
+            far = float(np.hypot(*(pose[:2] - best_pose[:2]))) > _COARSE_EXCLUSION_M
             runner_up = max(runner_up, top if far else elsewhere)
         return best_pose, best_score, runner_up
 
@@ -291,6 +343,50 @@ def match_loop(
     scale = min(1.0, s.effective_returns / float(weights.sum())) / s.residual_sigma_m**2
     information = _information_in_measurement_frame(hessian * scale, pose)
     return LoopMatch(pose, information, score, share, rms)
+
+
+def match_loop_wide(
+    submap: Submap, scan: FloatArray, guess: FloatArray, window: tuple[float, float]
+) -> LoopMatch | None:
+    """:func:`match_loop` over a window (m, rad) wider than the settings' search window: a coarse
+    search over all of it, refused when its peak is not unique, then the settings' search and
+    checks within ±2 coarse cells and ±2 angle steps of the coarse peak. A window within the
+    settings' is searched by :func:`match_loop` alone."""
+    s = submap.settings
+    if window[0] <= s.window_m and window[1] <= s.window_rad:
+        return match_loop(submap, scan, guess, window)
+    if len(scan) > s.max_scan_points:
+        scan = scan[np.linspace(0, len(scan) - 1, s.max_scan_points).astype(np.intp)]
+    if len(scan) < 20:
+        return None
+    coarse, score, runner_up = submap.coarse_search(scan, guess, window[0], window[1])
+    if score < s.min_score or runner_up > s.max_peak_ratio * score:
+        return None
+    return match_loop(submap, scan, coarse, (2 * _COARSE_RESOLUTION_M, 2 * s.angle_step_rad))
+
+
+def _pointwise_scores(
+    scan: FloatArray,
+    guess: FloatArray,
+    yaw: float,
+    field: NDArray[np.float32],
+    origin: tuple[float, float],
+    res: float,
+    half: int,
+) -> NDArray[np.float32]:
+    """kernels.cell_correlation in numpy (where numba is absent): the mean field value of the
+    scan at ``guess``'s position and ``yaw``, shifted by every translation of ±``half`` cells."""
+    moved = transform_points(np.array([guess[0], guess[1], yaw]), scan)
+    cols = np.floor((moved[:, 0] - origin[0]) / res).astype(np.intp)
+    rows = np.floor((moved[:, 1] - origin[1]) / res).astype(np.intp)
+    shifts = np.arange(-half, half + 1)
+    r = rows[:, None, None] + shifts[None, :, None]
+    c = cols[:, None, None] + shifts[None, None, :]
+    inside = (r >= 0) & (c >= 0) & (r < field.shape[0]) & (c < field.shape[1])
+    values = np.where(
+        inside, field[np.clip(r, 0, field.shape[0] - 1), np.clip(c, 0, field.shape[1] - 1)], 0.0
+    )
+    return (values.sum(axis=0) / len(scan)).astype(np.float32)
 
 
 def submap_points(keyframe_points: list[FloatArray], poses: FloatArray, centre: int) -> FloatArray:

@@ -71,6 +71,9 @@ class PoseGraph:
         self.kernel: RobustKernel = kernel
         self.kernel_width = float(kernel_width)
         self._poses: list[FloatArray] = []
+        # The poses as one array, made again only after a change (the back end reads them for
+        # every keyframe: building the array from 1500 nodes took ~0.25 ms per read).
+        self._pose_array: FloatArray | None = None
         self._anchored: set[int] = set()
         self._edge_i: list[int] = []
         self._edge_j: list[int] = []
@@ -85,6 +88,7 @@ class PoseGraph:
         if p.shape != (3,) or not np.all(np.isfinite(p)):
             raise RoverscanError(f"pose graph node must be a finite (x, y, yaw), got {pose!r}")
         self._poses.append(p.copy())
+        self._pose_array = None
         return len(self._poses) - 1
 
     def add_edge(self, i: int, j: int, z: ArrayLike, information: ArrayLike, robust: bool = False) -> int:
@@ -128,12 +132,15 @@ class PoseGraph:
 
     @property
     def poses(self) -> FloatArray:
-        """Current node poses (N, 3)."""
-        return np.array(self._poses, dtype=np.float64).reshape(-1, 3)
+        """Current node poses (N, 3), a copy."""
+        if self._pose_array is None:
+            self._pose_array = np.array(self._poses, dtype=np.float64).reshape(-1, 3)
+        return self._pose_array.copy()
 
     def set_pose(self, node: int, pose: ArrayLike) -> None:
         """Replace a node's current estimate (for example with a better initial guess)."""
         self._poses[node] = np.asarray(pose, dtype=np.float64).reshape(3).copy()
+        self._pose_array = None
 
     def edge_errors(self, poses: FloatArray | None = None) -> tuple[FloatArray, FloatArray]:
         """Errors e_ij (E, 3) and squared Mahalanobis errors χ² (E,) of every edge at ``poses``."""
@@ -211,6 +218,7 @@ class PoseGraph:
             if relative_drop < tolerance or float(np.abs(step).max()) < 1e-10:
                 break
         self._poses = [p.copy() for p in x]
+        self._pose_array = None
         return x, OptimizationReport(iterations, initial_cost, cost, w)
 
     # --- internals ---

@@ -1,0 +1,109 @@
+"""The loop search widened with the drift the front end can have gathered between two keyframes
+(the path between them that no accepted loop shortens): a coarse search over the wide window
+first, then the usual search and checks around its peak."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from slam_synthetic import room_segments, static_pose, synthetic_scan
+
+from roverscan.slam import SlamConfig
+from roverscan.slam.backend import KeyframeGraph, LoopClosure
+from roverscan.slam.loops import LoopSearchSettings, Submap, match_loop, match_loop_wide
+from roverscan.slam.se2 import compose, relative
+
+
+def room_points(pose: np.ndarray, rng: np.random.Generator) -> np.ndarray:
+    scan = synthetic_scan(room_segments(), static_pose(pose), 0.0, samples=360, noise=0.005, rng=rng)
+    ok = np.isfinite(scan.ranges)
+    r, a = scan.ranges[ok], scan.angles[ok]
+    return np.stack([r * np.cos(a), r * np.sin(a)], axis=-1)
+
+
+def test_a_guess_metres_off_is_found_by_the_widened_search_only() -> None:
+    rng = np.random.default_rng(4)
+    candidate = np.array([0.0, 0.0, 0.0])
+    query = np.array([1.2, 0.4, 0.5])
+    submap = Submap(room_points(candidate, rng), LoopSearchSettings())
+    true_z = relative(candidate, query)
+    guess = compose(true_z, [1.9, -1.1, 0.2])  # 2.2 m and 11° off: beyond the ±1 m window
+    scan = room_points(query, rng)
+    assert match_loop(submap, scan, guess) is None
+    match = match_loop_wide(submap, scan, guess, (3.0, 0.3))
+    assert match is not None
+    assert np.hypot(*(match.z[:2] - true_z[:2])) < 0.02
+    assert abs(match.z[2] - true_z[2]) < np.radians(0.5)
+
+
+def test_the_unclosed_path_takes_accepted_loops_as_shortcuts() -> None:
+    graph = KeyframeGraph(SlamConfig())
+    points = room_points(np.zeros(3), np.random.default_rng(1))
+    for k in range(30):
+        graph.add(k, np.array([0.3 * k, 0.0, 0.0]), points)
+    np.testing.assert_allclose(graph._unclosed_path(29)[[0, 10, 29]], [8.7, 5.7, 0.0], atol=1e-5)
+    graph.loops.append(LoopClosure(2, 28, np.zeros(3), 1.0, 1.0))
+    path = graph._unclosed_path(29)
+    assert path[0] == pytest.approx(0.9, abs=1e-5)  # 29 → 28, the loop to 2, then 2 → 0
+    assert path[10] == pytest.approx(0.3 + 2.4, abs=1e-5)
+
+
+def test_a_wrong_place_is_refused_by_the_widened_search_too() -> None:
+    rng = np.random.default_rng(6)
+    submap = Submap(room_points(np.zeros(3), rng), LoopSearchSettings())
+    other = np.array(
+        [(-1.0, -1.0, 1.0, -1.0), (1.0, -1.0, 1.0, 1.0), (1.0, 1.0, -1.0, 1.0), (-1.0, 1.0, -1.0, -1.0)]
+    )
+    scan = synthetic_scan(other, static_pose(np.zeros(3)), 0.0, samples=360, noise=0.005, rng=rng)
+    ok = np.isfinite(scan.ranges)
+    points = np.stack(
+        [scan.ranges[ok] * np.cos(scan.angles[ok]), scan.ranges[ok] * np.sin(scan.angles[ok])], -1
+    )
+    assert match_loop_wide(submap, points, np.zeros(3), (4.0, 0.4)) is None
+
+
+def test_the_coarse_scores_without_numba_are_the_compiled_ones() -> None:
+    from roverscan.slam import kernels
+    from roverscan.slam.loops import _pointwise_scores
+
+    if not kernels.AVAILABLE:
+        pytest.skip("numba is not installed")
+    rng = np.random.default_rng(2)
+    scan = room_points(np.array([0.5, 0.2, 0.3]), rng)
+    field = rng.random((60, 80)).astype(np.float32)
+    guess = np.array([1.0, 0.5, 0.1])
+    compiled = kernels.cell_correlation(scan, 1.0, 0.5, 0.2, field, -5.0, -3.0, 0.3, 6)
+    np.testing.assert_allclose(
+        _pointwise_scores(scan, guess, 0.2, field, (-5.0, -3.0), 0.3, 6), compiled, atol=1e-5
+    )
+
+
+def test_the_cell_weighted_correlation_scores_as_every_return_alone() -> None:
+    from roverscan.slam import kernels
+
+    rng = np.random.default_rng(3)
+    scan = room_points(np.array([0.2, -0.3, 0.1]), rng)
+    scan = np.concatenate([scan, scan[:40] + 0.01])  # returns sharing cells
+    field = rng.random((90, 110)).astype(np.float32)
+    for yaw in (0.0, 0.4, -1.3):
+        every = kernels.point_correlation(scan, 0.3, -0.2, yaw, field, -4.0, -4.5, 0.1, 12)
+        cells = kernels.cell_correlation(scan, 0.3, -0.2, yaw, field, -4.0, -4.5, 0.1, 12)
+        np.testing.assert_allclose(cells, every, rtol=1e-6, atol=1e-7)
+
+
+def test_the_pose_graph_hands_out_its_current_poses_as_copies() -> None:
+    from roverscan.slam.posegraph import PoseGraph
+
+    graph = PoseGraph()
+    graph.add_node([0.0, 0.0, 0.0])
+    graph.add_node([1.1, 0.0, 0.0])
+    first = graph.poses
+    first[1, 0] = 9.0  # the caller's copy only
+    assert graph.poses[1, 0] == 1.1
+    graph.set_pose(1, [1.2, 0.1, 0.0])
+    assert graph.poses[1, 1] == 0.1
+    graph.add_node([2.0, 0.0, 0.0])
+    graph.add_edge(0, 1, [1.0, 0.0, 0.0], np.eye(3) * 100)
+    graph.add_edge(1, 2, [1.0, 0.0, 0.0], np.eye(3) * 100)
+    graph.optimize()
+    np.testing.assert_allclose(graph.poses, [[0, 0, 0], [1, 0, 0], [2, 0, 0]], atol=1e-6)
