@@ -107,3 +107,22 @@ def test_the_pose_graph_hands_out_its_current_poses_as_copies() -> None:
     graph.add_edge(1, 2, [1.0, 0.0, 0.0], np.eye(3) * 100)
     graph.optimize()
     np.testing.assert_allclose(graph.poses, [[0, 0, 0], [1, 0, 0], [2, 0, 0]], atol=1e-6)
+
+
+def test_a_map_turned_against_the_newest_keyframe_is_rebuilt_by_how_far_its_returns_move() -> None:
+    def neighbourhood(radius: float) -> KeyframeGraph:
+        angles = np.linspace(-np.pi, np.pi, 180, endpoint=False)
+        ring = radius * np.stack([np.cos(angles), np.sin(angles)], axis=-1)
+        graph = KeyframeGraph(SlamConfig())  # a 12 m lidar: headings judged at 6 m at most
+        for k in range(8):
+            graph.add(k, np.array([0.25 * k, 0.0, 0.0]), ring)
+        # The older keyframes turned 1.5° about the newest one (moved by at most 4.6 cm).
+        newest = graph.graph.poses[-1]
+        turn = np.array([0.0, 0.0, np.radians(1.5)])
+        for node in range(7):
+            moved = compose(compose(newest, turn), relative(newest, graph.graph.poses[node]))
+            graph.graph.set_pose(node, moved)
+        return graph
+
+    assert not neighbourhood(1.5).local_map_disagrees()  # its returns move 4 cm
+    assert neighbourhood(9.0).local_map_disagrees()  # 16 cm at 6 m

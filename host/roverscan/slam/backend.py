@@ -292,8 +292,9 @@ class KeyframeGraph:
 
     def local_map_disagrees(self) -> bool:
         """Whether the optimised graph moved the keyframes around the newest one (within the loop
-        search radius) against it by ``map_rebuild_correction_m`` (or turned them by as much at
-        half the lidar's range) from where the front end's map has them: then the map must be
+        search radius) against it by ``map_rebuild_correction_m`` (or turned them by as much at the
+        newest keyframe's median return range, at most half the lidar's) from where the front
+        end's map has them: then the map must be
         rebuilt. A correction that moves the whole neighbourhood rigidly leaves the map as good as
         it was for matching: the front end goes on in its own frame and its motions keep tying the
         keyframes (a rebuild costs a re-rasterised fan per keyframe)."""
@@ -305,10 +306,13 @@ class KeyframeGraph:
         optimised = relative(poses[-1], poses[near])
         moved = float(np.hypot(*(optimised[:, :2] - in_map[:, :2]).T).max())
         turned = float(np.abs(wrap_angle(optimised[:, 2] - in_map[:, 2])).max())
-        # A heading change that moves the returns at half the lidar's range as far counts as much.
-        return (
-            moved >= c.map_rebuild_correction_m or turned * 0.5 * c.max_range_m >= c.map_rebuild_correction_m
-        )
+        # A heading change counts by how far it moves the newest keyframe's returns at their median
+        # range (at most half the lidar's): what the front end matches next is there.
+        points = self.points[-1]
+        lever = 0.5 * c.max_range_m
+        if len(points):
+            lever = min(lever, float(np.median(np.hypot(points[:, 0], points[:, 1]))))
+        return moved >= c.map_rebuild_correction_m or turned * lever >= c.map_rebuild_correction_m
 
     # --- internals ---
     def _unclosed_path(self, node: int) -> FloatArray:
