@@ -4,9 +4,10 @@ For each space the rover entered, along each of the two wall directions (``wall_
 the space's extent in the map (its cells' 1st to 99th percentile) marks where its bounding walls
 are; the bounding wall on each side is the best-supported wall face parallel to that direction,
 within ``wall_search_m`` of that edge, facing into the space and running along it for at least
-``min_overlap_fraction`` of the space's other extent. The dimension is the plane-to-plane distance
-of the two faces' planes (``wall_pair_distance``: with the wall family's normal where a far
-face's own fit is tilted by its range noise); the longer one is ``<space>.length``, the shorter
+``min_overlap_fraction`` of the space's other extent. The dimension is the
+plane-to-plane distance of the two faces' planes (``wall_pair_distance``: with the wall family's
+normal where a far face's own fit is tilted by its range noise; a face whose wall plane also holds
+a face seen from its other side is taken on its own points); the longer one is ``<space>.length``, the shorter
 ``<space>.width``; ``<space>.height`` is floor to ceiling above the space's centre.
 
 Openings are named ``door-1``, ``window-1``, … in the order of the wall faces that hold them, and
@@ -18,7 +19,7 @@ to jamb, ``height`` sill (or floor) to head.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -29,7 +30,7 @@ from roverscan.measure.dimensions import (
     wall_families,
     wall_pair_distance,
 )
-from roverscan.segment.planes import PlaneKind, Segmentation
+from roverscan.segment.planes import Plane, PlaneKind, Segmentation
 from roverscan.segment.spaces import Space
 from roverscan.segment.walls import Opening, WallSegment, plane_height_at
 
@@ -104,6 +105,23 @@ def _bounding_face(
     return best
 
 
+def _face_plane(segmentation: Segmentation, segments: list[WallSegment], face: WallSegment) -> Plane:
+    """The plane a bounding face is measured on: its wall plane, or, when that plane also holds a
+    face seen from its other side (two faces strung together at a slight tilt: the room face of a
+    corridor wall and, further along, a misregistered pass of its corridor face), the plumb plane
+    through this face's own points."""
+    plane = segmentation.planes[face.plane_index]
+    mixed = any(s.plane_index == face.plane_index and float(s.normal @ face.normal) < 0.0 for s in segments)
+    if not mixed or face.own_normal is None or face.own_centroid is None:
+        return plane
+    return replace(
+        plane,
+        normal=face.own_normal,
+        offset_m=float(face.own_centroid @ face.own_normal),
+        centroid=face.own_centroid,
+    )
+
+
 def measure_spaces(
     spaces: list[Space],
     segmentation: Segmentation,
@@ -151,7 +169,7 @@ def measure_spaces(
                 sides = "both sides" if lo is hi else "one side"
                 failures.append(f"no bounding wall face on {sides} along {bearing:.1f}°")
                 continue
-            a, b = segmentation.planes[lo.plane_index], segmentation.planes[hi.plane_index]
+            a, b = (_face_plane(segmentation, segments, face) for face in (lo, hi))
             across.append(other)
             middle = 0.5 * sum(float(f.point_at(0.5 * (f.u_min_m + f.u_max_m)) @ d[:2]) for f in (lo, hi))
             centres.append((d[:2], middle))

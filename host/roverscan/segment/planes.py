@@ -585,7 +585,10 @@ def _refit_unambiguous(
         # plane that is no surface (the scanner's height, a strip of horizontal-lidar returns
         # that RANSAC drew through the corridor) would otherwise take every horizontal-lidar
         # return of every wall out of that wall's fit.
-        axes, extent = _axes_and_extent(points[f.members], f.normal, kind)
+        members = points[f.members]
+        axes, _ = _axes_and_extent(members[:: max(1, len(members) // 50_000)], f.normal, kind)
+        along = members @ axes.T
+        extent = np.array([along[:, 0].min(), along[:, 0].max(), along[:, 1].min(), along[:, 1].max()])
         uv = points[inside] @ axes.T
         margin = params.shared_edge_margin_m
         within = (

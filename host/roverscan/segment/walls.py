@@ -29,7 +29,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from roverscan.cloud.build import PointSource
-from roverscan.segment.planes import UP, Plane, PlaneKind, Segmentation
+from roverscan.segment.planes import UP, Plane, PlaneKind, Segmentation, fit_plane
 
 FloatArray = NDArray[np.float64]
 
@@ -107,6 +107,10 @@ class WallSegment:
     thickness_m: float = 0.2
     thickness_measured: bool = False
     partner: int | None = None  # index of the segment on the other side of the same wall
+    # The plumb least-squares plane through this face's own points (the plane's members in its
+    # run of columns): its unit normal (the plane's sign) and centroid; None when not fitted.
+    own_normal: FloatArray | None = None
+    own_centroid: FloatArray | None = None
 
     @property
     def length_m(self) -> float:
@@ -446,6 +450,8 @@ def wall_segments(
             z1 = plane_height_at(ceiling, mid) if ceiling is not None else float(sz.max())
             top = min(float(sz.max()), z1) if ceiling is None else z1
             rms = float(np.sqrt(np.mean((sp @ normal - plane.offset_m) ** 2)))
+            own_normal = fit_plane(sp, plumb=True)[0]
+            own_normal = own_normal if float(own_normal @ normal) >= 0.0 else -own_normal
             seen_normal = _observed_normal(
                 normal, plane.offset_m, floor_points, u_axis, (u_min, u_max), p.side_probe_m, is_free
             )
@@ -473,6 +479,8 @@ def wall_segments(
                     rms_m=rms,
                     openings=openings,
                     thickness_m=p.default_thickness_m,
+                    own_normal=own_normal,
+                    own_centroid=sp.mean(axis=0),
                 )
             )
     _pair_faces(segments, p)
