@@ -111,7 +111,7 @@ class SegmentationParams:
     # than this many times their points' spread across them (robust σ, both at least
     # same_surface_min_sigma_m), are one far face whose range noise RANSAC cut into slices.
     merge_same_surface: bool = True
-    same_surface_k: float = 2.0
+    same_surface_k: float = 3.0
     same_surface_min_sigma_m: float = 0.01
     same_surface_max_m: float = 0.15
     consistency_k: float = 3.0
