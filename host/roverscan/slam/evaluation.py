@@ -33,10 +33,9 @@ SICK_LOG_CONFIG = SlamConfig(
     initial_map_size_m=40.0,
     # Robots carrying such scanners cover more ground between revisits, so the front end's drift
     # at a loop is larger: search twice as far (ACES loops 1.6 m → 0.033 m, Freiburg 079 the same
-    # 0.037 m; docs/slam.md). A ±3 m window instead of ±2 m keeps ACES's loops with the grid
-    # residual σ below (with ±2 m they failed with 3 of 5 odometry seeds).
+    # 0.037 m; docs/slam.md).
     loop_search_radius_m=5.0,
-    loop_window_m=3.0,
+    loop_window_m=2.0,
     # Their wheel odometry's heading is good to a milliradian over a scan's few centimetres; the
     # rover's 5 mrad floor (40-count encoders) would throw that away (Freiburg 079 consecutive
     # 0.37° → 0.30°). A 2 mm translation floor as well broke ACES's loops (0.03 → 0.92 m), so that
@@ -57,9 +56,9 @@ SICK_LOG_CONFIG = SlamConfig(
     # 0.0087 m). The map keeps a passing person's cells ~20 passes instead of ~5.
     log_odds_free=-0.1,
     # With those, the scan's grid residual σ 0.4 instead of 0.3 (its information against the
-    # odometry prior's): consecutive ACES 0.0203 → 0.0185 m, Freiburg 079 0.0079 → 0.0056 m,
-    # 0.24 → 0.20°; loops 0.040 → 0.042 and 0.0348 → 0.0371 m, and ACES's loops within 0.05 m with
-    # all 5 odometry seeds (with the ±3 m window; docs/slam.md).
+    # odometry prior's), at 06659b2's loop search: consecutive ACES 0.0191–0.0208 → 0.0173–0.0190 m
+    # over odometry seeds default and 1–8, Freiburg 079 0.0080 → 0.0056 m, 0.24 → 0.20°; loops
+    # within 0.05 m with all nine seeds as before, Freiburg 079's 0.0351 → 0.0322 m (docs/slam.md).
     scan_residual_sigma=0.4,
     # Their noise does not grow with range: the loop ICP weighs every return alike (range weights
     # lost ACES's loops, 0.049 → 0.23 m; Freiburg 079 0.0390 → 0.0395 m).
