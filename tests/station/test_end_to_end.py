@@ -108,7 +108,6 @@ def test_station_drives_watches_and_records_a_simulated_team(tmp_path: Path) -> 
         time.sleep(2.0)  # both rovers standing and recorded: the SLAM has a start
 
         speed_r1 = _drive_forward(teleop, 4, DRIVE_S)  # r1 at 0.2 m/s
-        r1_stopped_at = time.time() + 0.5  # Space: PWM 0 at once; the wheels coast to rest
         assert teleop.handle_key("tab") == "next" and teleop.selected == "r2"
         speed_r2 = _drive_forward(teleop, 4, DRIVE_S)  # r2 at 0.2 m/s, r1 stands
         time.sleep(1.5)
@@ -152,9 +151,13 @@ def test_station_drives_watches_and_records_a_simulated_team(tmp_path: Path) -> 
             odometry = reader.streams(rover_id).odometry
             moved = math.hypot(odometry[-1].x - odometry[0].x, odometry[-1].y - odometry[0].y)
             assert 0.1 < moved < 1.2 * 0.2 * DRIVE_S, (rover_id, moved)
-        r1_after = [o for o in reader.streams("r1").odometry if o.stamp >= r1_stopped_at]
-        # r1 stood still while r2 drove (judged by the stamps' span: on a loaded machine the simulated
-        # firmware falls behind real time and sends fewer odometry samples per second).
+        # r1 moved during its own drive only and then stood while r2 drove. Judged on r1's own stamps:
+        # the simulated firmware runs behind real time (seconds behind on a loaded machine), so its
+        # stamps cannot be compared with the test's clock.
+        r1_odometry = reader.streams("r1").odometry
+        moving = [o.stamp for o in r1_odometry if abs(o.v) > 0]
+        assert moving and moving[-1] - moving[0] < DRIVE_S + 1.5, (moving[0], moving[-1])
+        r1_after = [o for o in r1_odometry if o.stamp > moving[-1]]
         assert len(r1_after) > 10 and r1_after[-1].stamp - r1_after[0].stamp > 0.5 * DRIVE_S
         assert math.hypot(r1_after[-1].x - r1_after[0].x, r1_after[-1].y - r1_after[0].y) < 0.02
 
