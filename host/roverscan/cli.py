@@ -138,6 +138,14 @@ def process(
     voxel: Annotated[
         float, typer.Option("--voxel", help="Voxel size of the 3D cloud (m).", min=0.005)
     ] = 0.02,
+    surface_filter: Annotated[
+        bool,
+        typer.Option(
+            "--surface-filter/--no-surface-filter",
+            help="Export the cloud with each surface's range noise averaged along it (default), "
+            "or as built. Dimensions are measured as built either way.",
+        ),
+    ] = True,
     quiet: QuietOption = False,
 ) -> None:
     """Process a session: SLAM, 3D cloud, planes, dimensions; writes report.json, cloud.ply, map.png."""
@@ -145,7 +153,13 @@ def process(
 
     with progress_bars(not quiet) as progress:
         report = process_session(
-            session, out, force=force, allow_truncated=salvage, voxel_m=voxel, progress=progress
+            session,
+            out,
+            force=force,
+            allow_truncated=salvage,
+            voxel_m=voxel,
+            surface_filter=surface_filter,
+            progress=progress,
         )
     _print_summary(report, out)
 

@@ -141,14 +141,20 @@ def combine_rovers(rover_maps: list[RoverMap]) -> SurveyMap:
 
 
 def write_products(
-    survey: SurveyMap, out_dir: Path, timer: StageTimer, progress: ProgressCallback, title: str
+    survey: SurveyMap,
+    out_dir: Path,
+    timer: StageTimer,
+    progress: ProgressCallback,
+    title: str,
+    surface_filter: bool = True,
 ) -> dict[str, Any]:
     """Segmentation, walls, openings, spaces, dimensions, colour, virtual scans, views and the
     exports (PLY, LAS, E57, PGM + YAML, IFC) of the survey map; returns the report's sections
-    (``roverscan.report.products``). report.html follows once the report is scored."""
+    (``roverscan.report.products``). report.html follows once the report is scored. Without
+    ``surface_filter`` the exported cloud is the cloud as built (``roverscan.cloud.denoise``)."""
     from roverscan.report.products import write_survey_products
 
-    sections = write_survey_products(survey, out_dir, timer, progress, title)
+    sections = write_survey_products(survey, out_dir, timer, progress, title, denoise=surface_filter)
     survey.point_kinds = sections.pop("point_kinds")
     delivered = sections.pop("points")
     sections.pop("raw_points")
@@ -314,9 +320,11 @@ def process_session(
     force: bool = False,
     allow_truncated: bool = False,
     voxel_m: float = 0.02,
+    surface_filter: bool = True,
     progress: ProgressCallback = silent,
 ) -> dict[str, Any]:
-    """Turn a session into products in ``out_dir``; returns the report that was written."""
+    """Turn a session into products in ``out_dir``; returns the report that was written
+    (``surface_filter``: see ``write_products``)."""
     from roverscan.session.reader import SessionReader
 
     started = time.perf_counter()
@@ -353,7 +361,14 @@ def process_session(
         if survey.merge is not None:
             report["merge"] = survey.merge.report_section()
         warnings += [f"{rid}: not merged: {why}" for rid, why in survey.unplaced.items()]
-        sections = write_products(survey, out_dir, timer, progress, title=f"2D map — {session_dir.name}")
+        sections = write_products(
+            survey,
+            out_dir,
+            timer,
+            progress,
+            title=f"2D map — {session_dir.name}",
+            surface_filter=surface_filter,
+        )
         report["products"] += sections.pop("products")
         sections["cloud"]["voxel_m"] = voxel_m
         for name, why in sections.pop("missing_dimensions").items():

@@ -5,6 +5,7 @@ space's dimensions come out of the planes."""
 import json
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from roverscan.cli import app
@@ -67,3 +68,29 @@ def test_rerun_on_the_same_survey_is_allowed_but_another_is_refused(survey: tupl
     other.mkdir()
     refused = runner.invoke(app, ["process", str(other), "--out", str(out), "--quiet"])
     assert refused.exit_code != 0
+
+
+def test_cloud_as_built_without_the_surface_filter(survey: tuple[Path, dict]) -> None:
+    import open3d as o3d
+    from typer.testing import CliRunner
+
+    out, report = survey
+    assert report["cloud"]["denoised"]["points_moved"] > 0  # the default export is surface-filtered
+    as_built = out.parent / "as-built"
+    result = CliRunner().invoke(
+        app, ["process", str(out / "session"), "--out", str(as_built), "--no-surface-filter", "--quiet"]
+    )
+    assert result.exit_code == 0, result.output
+    plain = json.loads((as_built / "report.json").read_text())
+    assert "denoised" not in plain["cloud"]
+    # Dimensions are measured on the points as built either way (to within the RANSAC's run-to-run
+    # spread: open3d's plane search is not bit-repeatable on a loaded machine).
+    filtered_dims = {d["name"]: d["measured_m"] for d in report["dimensions"]}
+    plain_dims = {d["name"]: d["measured_m"] for d in plain["dimensions"]}
+    for name in ("length", "width", "height"):
+        assert abs(plain_dims[name] - filtered_dims[name]) < 0.005, name
+    filtered = np.asarray(o3d.io.read_point_cloud(str(out / "cloud.ply")).points)
+    built = np.asarray(o3d.io.read_point_cloud(str(as_built / "cloud.ply")).points)
+    assert filtered.shape == built.shape
+    moved = np.linalg.norm(filtered - built, axis=1)
+    assert 0 < np.count_nonzero(moved > 1e-6) < len(moved)
