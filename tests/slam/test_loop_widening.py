@@ -80,15 +80,16 @@ def test_the_coarse_scores_without_numba_are_the_compiled_ones() -> None:
 
 def test_the_cell_weighted_correlation_scores_as_every_return_alone() -> None:
     from roverscan.slam import kernels
+    from roverscan.slam.loops import _pointwise_scores
 
     rng = np.random.default_rng(3)
     scan = room_points(np.array([0.2, -0.3, 0.1]), rng)
     scan = np.concatenate([scan, scan[:40] + 0.01])  # returns sharing cells
     field = rng.random((90, 110)).astype(np.float32)
     for yaw in (0.0, 0.4, -1.3):
-        every = kernels.point_correlation(scan, 0.3, -0.2, yaw, field, -4.0, -4.5, 0.1, 12)
+        every = _pointwise_scores(scan, np.array([0.3, -0.2, yaw]), yaw, field, (-4.0, -4.5), 0.1, 12)
         cells = kernels.cell_correlation(scan, 0.3, -0.2, yaw, field, -4.0, -4.5, 0.1, 12)
-        np.testing.assert_allclose(cells, every, rtol=1e-6, atol=1e-7)
+        np.testing.assert_allclose(cells, every, atol=1e-5)  # float32 sums in another order
 
 
 def test_the_pose_graph_hands_out_its_current_poses_as_copies() -> None:

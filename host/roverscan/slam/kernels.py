@@ -730,46 +730,6 @@ def _point_image(
     return image, col0, row0
 
 
-def _point_correlation(
-    scan: FloatArray,
-    x: float,
-    y: float,
-    yaw: float,
-    field: NDArray[np.float32],
-    origin_x: float,
-    origin_y: float,
-    resolution: float,
-    half: int,
-) -> NDArray[np.float32]:
-    """Mean field value of the scan's returns moved by the pose (eq. 5) and then by every
-    translation of ±``half`` cells: scores[half + dr, half + dc] for a shift of dr rows and dc
-    columns (0 off the field). The same numbers as the cross-correlation of the scan's point image
-    with the field (``cv2.matchTemplate``, TM_CCORR), read at the returns only: for a window of a
-    few cells that is ~10× less work than correlating the whole, mostly empty, image."""
-    count = scan.shape[0]
-    c = math.cos(yaw)
-    s = math.sin(yaw)
-    size = 2 * half + 1
-    field_rows, field_cols = field.shape
-    sums = np.zeros((size, size))
-    for i in range(count):
-        col = math.floor((x + c * scan[i, 0] - s * scan[i, 1] - origin_x) / resolution)
-        row = math.floor((y + s * scan[i, 0] + c * scan[i, 1] - origin_y) / resolution)
-        for a in range(size):
-            r = row - half + a
-            if r < 0 or r >= field_rows:
-                continue
-            for b in range(size):
-                q = col - half + b
-                if 0 <= q < field_cols:
-                    sums[a, b] += field[r, q]
-    scores = np.empty((size, size), dtype=np.float32)
-    for a in range(size):
-        for b in range(size):
-            scores[a, b] = sums[a, b] / count
-    return scores
-
-
 def _cell_correlation(
     scan: FloatArray,
     x: float,
@@ -781,7 +741,10 @@ def _cell_correlation(
     resolution: float,
     half: int,
 ) -> NDArray[np.float32]:
-    """point_correlation with the returns that fall into the same field cell counted once, with
+    """The mean field value of the scan's returns moved by the pose (eq. 5) and then by every
+    translation of ±``half`` cells (scores[half + dr, half + dc], 0 off the field: the numbers of
+    ``cv2.matchTemplate`` TM_CCORR of the scan's point image with the field, read at the returns
+    only), with the returns that fall into the same field cell counted once, with
     their number as weight: the same scores (to rounding), with the window read once per cell —
     near walls several returns share a 0.1 m cell (a 360-beam scan's returns are closer than
     that within 5.7 m)."""
@@ -839,7 +802,6 @@ if AVAILABLE:
     _nearest_in_sparse_cells = njit(cache=True, nogil=True)(_nearest_in_sparse_cells)
     _loop_icp = njit(cache=True, nogil=True)(_loop_icp)
     _point_image = njit(cache=True, nogil=True)(_point_image)
-    _point_correlation = njit(cache=True, nogil=True)(_point_correlation)
     _cell_correlation = njit(cache=True, nogil=True)(_cell_correlation)
 hessian_kernel = _hessian
 update_cells = _update_cells
@@ -854,5 +816,4 @@ point_to_line_normal_equations = _point_to_line_normal_equations
 refine_point_to_line = _refine_point_to_line
 loop_icp = _loop_icp
 point_image = _point_image
-point_correlation = _point_correlation
 cell_correlation = _cell_correlation
