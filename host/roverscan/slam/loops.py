@@ -103,15 +103,9 @@ class Submap:
         known (:func:`scan_normals` of each keyframe, moved rigidly), else estimated here from
         the points' nearest neighbours (unordered points, an occupancy grid's cells)."""
         self.settings = settings
-        res = settings.field_resolution_m
-        margin = settings.window_m + 0.5
-        self.origin = points.min(axis=0) - margin
-        size = np.ceil((points.max(axis=0) + margin - self.origin) / res).astype(int) + 1
-        cells = np.floor((points - self.origin) / res).astype(np.intp)
-        occupied = np.full((size[1], size[0]), 255, dtype=np.uint8)
-        occupied[cells[:, 1], cells[:, 0]] = 0
-        distance = cv2.distanceTransform(occupied, cv2.DIST_L2, 5) * res
-        self.field = np.exp(-0.5 * (distance / settings.field_sigma_m) ** 2).astype(np.float32)
+        self.field, self.origin = _likelihood_field(
+            points, settings.field_resolution_m, settings.field_sigma_m, settings.window_m + 0.5
+        )
         self._field_origin = (float(self.origin[0]), float(self.origin[1]))
         self._coarse: tuple[float, NDArray[np.float32], tuple[float, float]] | None = None
         self.points = np.ascontiguousarray(points, dtype=np.float64)
@@ -163,21 +157,10 @@ class Submap:
                 c0, c1 = col - half, col + template.shape[1] + half
                 window_field = self._field_window(r0, r1, c0, c1)
                 scores = cv2.matchTemplate(window_field, template, cv2.TM_CCORR) / len(scan)
-            _, top, _, (col, row) = cv2.minMaxLoc(scores)
-            pose = np.array([guess[0] + (col - half) * res, guess[1] + (row - half) * res, yaw])
-            # This rotation's best pose away from its own peak (a second bay of a corridor, …).
-            scores[
-                max(row - exclusion, 0) : row + exclusion + 1, max(col - exclusion, 0) : col + exclusion + 1
-            ] = 0
-            peaks.append((float(top), pose, float(scores.max())))
+            peaks.append(_rotation_peak(scores, guess, yaw, res, half, exclusion))
         if not peaks:
             return guess.copy(), 0.0, 0.0
-        best_score, best_pose, _ = max(peaks, key=lambda peak: peak[0])
-        runner_up = 0.0
-        for top, pose, elsewhere in peaks:
-            far = float(np.hypot(*(pose[:2] - best_pose[:2]))) > s.peak_exclusion_m
-            runner_up = max(runner_up, top if far else elsewhere)
-        return best_pose, best_score, runner_up
+        return _best_and_runner_up(peaks, s.peak_exclusion_m)
 
     def coarse_search(
         self, scan: FloatArray, guess: FloatArray, window_m: float, window_rad: float
@@ -188,21 +171,13 @@ class Submap:
         guess may be metres off."""
         res = _COARSE_RESOLUTION_M
         if self._coarse is None or self._coarse[0] < window_m:
-            margin = window_m + 1.0
-            origin = self.points.min(axis=0) - margin
-            size = np.ceil((self.points.max(axis=0) + margin - origin) / res).astype(int) + 1
-            cells = np.floor((self.points - origin) / res).astype(np.intp)
-            occupied = np.full((size[1], size[0]), 255, dtype=np.uint8)
-            occupied[cells[:, 1], cells[:, 0]] = 0
-            distance = cv2.distanceTransform(occupied, cv2.DIST_L2, 5) * res
-            field = np.exp(-0.5 * (distance / res) ** 2).astype(np.float32)
+            field, origin = _likelihood_field(self.points, res, res, window_m + 1.0)
             self._coarse = (window_m, field, (float(origin[0]), float(origin[1])))
         _, field, origin_xy = self._coarse
         half = round(window_m / res)
         steps = round(window_rad / self.settings.angle_step_rad)
         exclusion = int(np.ceil(_COARSE_EXCLUSION_M / res))
         scan = np.ascontiguousarray(scan, dtype=np.float64)
-        best_score, best_pose, runner_up = -1.0, guess.copy(), 0.0
         peaks: list[tuple[float, FloatArray, float]] = []
         for k in range(-steps, steps + 1):
             yaw = guess[2] + k * self.settings.angle_step_rad
@@ -212,17 +187,8 @@ class Submap:
                 )
             else:
                 scores = _pointwise_scores(scan, guess, yaw, field, origin_xy, res, half)
-            _, top, _, (col, row) = cv2.minMaxLoc(scores)
-            pose = np.array([guess[0] + (col - half) * res, guess[1] + (row - half) * res, yaw])
-            scores[
-                max(row - exclusion, 0) : row + exclusion + 1, max(col - exclusion, 0) : col + exclusion + 1
-            ] = 0
-            peaks.append((float(top), pose, float(scores.max())))
-        best_score, best_pose, _ = max(peaks, key=lambda peak: peak[0])
-        for top, pose, elsewhere in peaks:
-            far = float(np.hypot(*(pose[:2] - best_pose[:2]))) > _COARSE_EXCLUSION_M
-            runner_up = max(runner_up, top if far else elsewhere)
-        return best_pose, best_score, runner_up
+            peaks.append(_rotation_peak(scores, guess, yaw, res, half, exclusion))
+        return _best_and_runner_up(peaks, _COARSE_EXCLUSION_M)
 
     def _point_image(self, scan: FloatArray, pose: FloatArray) -> tuple[NDArray[np.float32], int, int]:
         """The scan at ``pose`` counted into the field's cells, cropped to the cells it occupies,
@@ -343,6 +309,45 @@ def match_loop(
     scale = min(1.0, s.effective_returns / float(weights.sum())) / s.residual_sigma_m**2
     information = _information_in_measurement_frame(hessian * scale, pose)
     return LoopMatch(pose, information, score, share, rms)
+
+
+def _likelihood_field(
+    points: FloatArray, res: float, sigma: float, margin: float
+) -> tuple[NDArray[np.float32], FloatArray]:
+    """Gaussian likelihood field (σ ``sigma``) of the distance to the nearest of ``points`` on a
+    grid of ``res`` cells reaching ``margin`` beyond them; the field and its origin (x, y)."""
+    origin = points.min(axis=0) - margin
+    size = np.ceil((points.max(axis=0) + margin - origin) / res).astype(int) + 1
+    cells = np.floor((points - origin) / res).astype(np.intp)
+    occupied = np.full((size[1], size[0]), 255, dtype=np.uint8)
+    occupied[cells[:, 1], cells[:, 0]] = 0
+    distance = cv2.distanceTransform(occupied, cv2.DIST_L2, 5) * res
+    return np.exp(-0.5 * (distance / sigma) ** 2).astype(np.float32), origin
+
+
+def _rotation_peak(
+    scores: NDArray[np.floating[Any]], guess: FloatArray, yaw: float, res: float, half: int, exclusion: int
+) -> tuple[float, FloatArray, float]:
+    """One rotation's top score of a search window centred on ``guess``, its pose, and the
+    window's best score more than ``exclusion`` cells from it (a second bay of a corridor, …);
+    ``scores`` is zeroed around the top."""
+    _, top, _, (col, row) = cv2.minMaxLoc(scores)
+    pose = np.array([guess[0] + (col - half) * res, guess[1] + (row - half) * res, yaw])
+    scores[max(row - exclusion, 0) : row + exclusion + 1, max(col - exclusion, 0) : col + exclusion + 1] = 0
+    return float(top), pose, float(scores.max())
+
+
+def _best_and_runner_up(
+    peaks: list[tuple[float, FloatArray, float]], exclusion_m: float
+) -> tuple[FloatArray, float, float]:
+    """The best of the rotations' peaks (pose, score) and the best score farther than
+    ``exclusion_m`` from it: another rotation's top, or the best one's own best elsewhere."""
+    best_score, best_pose, _ = max(peaks, key=lambda peak: peak[0])
+    runner_up = 0.0
+    for top, pose, elsewhere in peaks:
+        far = float(np.hypot(*(pose[:2] - best_pose[:2]))) > exclusion_m
+        runner_up = max(runner_up, top if far else elsewhere)
+    return best_pose, best_score, runner_up
 
 
 def match_loop_wide(
