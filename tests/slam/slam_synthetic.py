@@ -84,6 +84,15 @@ def synthetic_scan(
     )
 
 
+def scan_points_at(segments: FloatArray, pose: FloatArray, rng: np.random.Generator) -> FloatArray:
+    """The finite returns (N, 2, base_link) of a 360-sample scan with 5 mm noise taken standing at
+    ``pose``."""
+    scan = synthetic_scan(segments, static_pose(pose), 0.0, samples=360, noise=0.005, rng=rng)
+    ok = np.isfinite(scan.ranges)
+    r, a = scan.ranges[ok], scan.angles[ok]
+    return np.stack([r * np.cos(a), r * np.sin(a)], axis=-1)
+
+
 def static_pose(pose: FloatArray) -> PoseFunction:
     """A pose function for a rover standing still."""
     return lambda t: np.repeat(np.asarray(pose, dtype=np.float64)[None, :], len(np.atleast_1d(t)), axis=0)

@@ -7,7 +7,7 @@ from __future__ import annotations
 import itertools
 
 import numpy as np
-from slam_synthetic import corridor_segments, room_segments, static_pose, synthetic_scan
+from slam_synthetic import corridor_segments, room_segments, scan_points_at, static_pose, synthetic_scan
 
 from roverscan.config.rover import Mount
 from roverscan.session.records import Odometry
@@ -16,21 +16,14 @@ from roverscan.slam.loops import LoopSearchSettings, Submap, match_loop
 from roverscan.slam.se2 import compose, relative, transform_points
 
 
-def points_at(segments: np.ndarray, pose: np.ndarray, rng: np.random.Generator) -> np.ndarray:
-    scan = synthetic_scan(segments, static_pose(pose), 0.0, samples=360, noise=0.005, rng=rng)
-    ok = np.isfinite(scan.ranges)
-    r, a = scan.ranges[ok], scan.angles[ok]
-    return np.stack([r * np.cos(a), r * np.sin(a)], axis=-1)
-
-
 def test_a_scan_is_found_in_the_submap_from_a_guess_far_off() -> None:
     rng = np.random.default_rng(4)
     candidate = np.array([0.0, 0.0, 0.0])
     query = np.array([1.2, 0.4, 0.5])
-    submap = Submap(points_at(room_segments(), candidate, rng), LoopSearchSettings())
+    submap = Submap(scan_points_at(room_segments(), candidate, rng), LoopSearchSettings())
     true_z = relative(candidate, query)
     guess = compose(true_z, [0.6, -0.5, 0.15])  # 0.78 m and 8.6° off
-    match = match_loop(submap, points_at(room_segments(), query, rng), guess)
+    match = match_loop(submap, scan_points_at(room_segments(), query, rng), guess)
     assert match is not None
     assert np.hypot(*(match.z[:2] - true_z[:2])) < 0.02
     assert abs(match.z[2] - true_z[2]) < np.radians(0.5)
@@ -40,9 +33,9 @@ def test_a_scan_is_found_in_the_submap_from_a_guess_far_off() -> None:
 def test_a_featureless_corridor_loop_carries_no_information_along_the_axis() -> None:
     rng = np.random.default_rng(5)
     segments = corridor_segments()
-    submap = Submap(points_at(segments, np.zeros(3), rng), LoopSearchSettings())
+    submap = Submap(scan_points_at(segments, np.zeros(3), rng), LoopSearchSettings())
     query = np.array([0.5, 0.1, 0.02])
-    match = match_loop(submap, points_at(segments, query, rng), query + np.array([0.3, 0.05, 0.0]))
+    match = match_loop(submap, scan_points_at(segments, query, rng), query + np.array([0.3, 0.05, 0.0]))
     if match is not None:
         eigenvalues, vectors = np.linalg.eigh(match.information[:2, :2])
         assert eigenvalues[0] < 1e-2 * eigenvalues[1]
@@ -51,12 +44,12 @@ def test_a_featureless_corridor_loop_carries_no_information_along_the_axis() -> 
 
 def test_a_wrong_place_is_refused() -> None:
     rng = np.random.default_rng(6)
-    submap = Submap(points_at(room_segments(), np.zeros(3), rng), LoopSearchSettings())
+    submap = Submap(scan_points_at(room_segments(), np.zeros(3), rng), LoopSearchSettings())
     # A scan of a different building: a small square room.
     other = np.array(
         [(-1.0, -1.0, 1.0, -1.0), (1.0, -1.0, 1.0, 1.0), (1.0, 1.0, -1.0, 1.0), (-1.0, 1.0, -1.0, -1.0)]
     )
-    assert match_loop(submap, points_at(other, np.zeros(3), rng), np.zeros(3)) is None
+    assert match_loop(submap, scan_points_at(other, np.zeros(3), rng), np.zeros(3)) is None
 
 
 def test_the_back_end_closes_a_drifted_loop_around_the_room() -> None:

@@ -6,7 +6,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from slam_synthetic import room_segments, static_pose, synthetic_scan
+from slam_synthetic import room_segments, scan_points_at
 
 from roverscan.slam import SlamConfig
 from roverscan.slam.backend import KeyframeGraph, LoopClosure
@@ -15,10 +15,7 @@ from roverscan.slam.se2 import compose, relative
 
 
 def room_points(pose: np.ndarray, rng: np.random.Generator) -> np.ndarray:
-    scan = synthetic_scan(room_segments(), static_pose(pose), 0.0, samples=360, noise=0.005, rng=rng)
-    ok = np.isfinite(scan.ranges)
-    r, a = scan.ranges[ok], scan.angles[ok]
-    return np.stack([r * np.cos(a), r * np.sin(a)], axis=-1)
+    return scan_points_at(room_segments(), pose, rng)
 
 
 def test_a_guess_metres_off_is_found_by_the_widened_search_only() -> None:
@@ -54,11 +51,7 @@ def test_a_wrong_place_is_refused_by_the_widened_search_too() -> None:
     other = np.array(
         [(-1.0, -1.0, 1.0, -1.0), (1.0, -1.0, 1.0, 1.0), (1.0, 1.0, -1.0, 1.0), (-1.0, 1.0, -1.0, -1.0)]
     )
-    scan = synthetic_scan(other, static_pose(np.zeros(3)), 0.0, samples=360, noise=0.005, rng=rng)
-    ok = np.isfinite(scan.ranges)
-    points = np.stack(
-        [scan.ranges[ok] * np.cos(scan.angles[ok]), scan.ranges[ok] * np.sin(scan.angles[ok])], -1
-    )
+    points = scan_points_at(other, np.zeros(3), rng)
     assert match_loop_wide(submap, points, np.zeros(3), (4.0, 0.4)) is None
 
 
