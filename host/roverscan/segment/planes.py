@@ -101,10 +101,10 @@ class SegmentationParams:
     row_scatter_m: float = 0.1
     max_row_failures: int = 8
     # A wall's final fit keeps only the points whose distance from it is within this many of their
-    # own σ across it (datasheet range σ · |cos incidence|, ``Cloud.range_sigma_m`` and
-    # ``Cloud.view``), that σ taken no smaller than consistency_floor_m: a far face's plane can
-    # hold precise returns of something else inside its band (a door's jamb faces, swept from
-    # near, spanning the wall's thickness behind it), which pull it off the face they are not on.
+    # own datasheet range σ (``Cloud.range_sigma_m``), that σ taken no smaller than
+    # consistency_floor_m: a far face's plane can hold precise returns of something else inside
+    # its band (a door's jamb faces, swept from near, spanning the wall's thickness behind it),
+    # which pull it off the face they are not on.
     consistent_fit: bool = True
     shared_edge_margin_m: float = 0.2  # a plane shares the points in its band this far beyond its extent
     # Parallel wall planes seen from the same side, overlapping along the wall and no further apart
@@ -534,7 +534,6 @@ def _consistent_with_sigma(
     points: FloatArray,
     own: IndexArray,
     sigma: FloatArray,
-    view: FloatArray | None,
     plumb: bool,
     params: SegmentationParams,
 ) -> tuple[IndexArray, FloatArray, float]:
@@ -558,7 +557,6 @@ def _refit_unambiguous(
     kinds: list[PlaneKind],
     params: SegmentationParams,
     range_sigma: FloatArray | None = None,
-    view: FloatArray | None = None,
 ) -> None:
     """Final least-squares fit of every plane on the points that lie near it and near no other plane.
 
@@ -607,11 +605,12 @@ def _refit_unambiguous(
             f.normal, f.offset = _fit_fragment(points, own, kind == PlaneKind.WALL and params.plumb_walls)
             if range_sigma is not None and kind == PlaneKind.WALL and params.consistent_fit:
                 f.fit, f.normal, f.offset = _consistent_with_sigma(
-                    points, own, range_sigma, view, params.plumb_walls, params
+                    points, own, range_sigma, params.plumb_walls, params
                 )
 
 
 def _robust_sigma(points: FloatArray, f: _Fragment) -> float:
+    """The spread of the plane's members across it (1.4826 × median absolute deviation, m)."""
     distance = points[f.members] @ f.normal - f.offset
     return 1.4826 * float(np.median(np.abs(distance - np.median(distance))))
 
@@ -699,8 +698,7 @@ def _split_by_view(
         f = fragments[i]
         if kinds[i] != PlaneKind.WALL:
             continue
-        distance = points[f.members] @ f.normal - f.offset
-        if 1.4826 * float(np.median(np.abs(distance - np.median(distance)))) < params.split_min_sigma_m:
+        if _robust_sigma(points, f) < params.split_min_sigma_m:
             continue  # a precise face: its other side, if seen, is a plane of its own already
         side = view[f.members] @ f.normal > 0.0
         front, back = f.members[side], f.members[~side]
@@ -784,7 +782,7 @@ def segment_planes(
 
     if params.merge_same_surface:
         _merge_same_surface(p, view, fragments, kinds, params)
-    _refit_unambiguous(p, fragments, kinds, params, range_sigma, view)
+    _refit_unambiguous(p, fragments, kinds, params, range_sigma)
     planes: list[Plane] = []
     order = sorted(range(len(fragments)), key=lambda i: -len(fragments[i].members))
     for i in order:
