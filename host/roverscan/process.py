@@ -157,7 +157,6 @@ def write_products(
     sections = write_survey_products(survey, out_dir, timer, progress, title, denoise=surface_filter)
     survey.point_kinds = sections.pop("point_kinds")
     delivered = sections.pop("points")
-    sections.pop("raw_points")
     survey.delivered_points = None if delivered is survey.cloud.points else delivered
     return sections
 

@@ -82,9 +82,9 @@ def write_survey_products(
     """Every product of the survey map into ``out_dir``; returns the report's sections.
 
     With ``denoise`` (and a cloud that carries each point's range σ) the exported cloud, views,
-    colours and virtual scans are of the surface-filtered points (``denoise_cloud``); segmentation
-    and every dimension are of the points as built, which the sections also return
-    (``raw_points``) for scoring.
+    colours and virtual scans are of the surface-filtered points (``denoise_cloud``), which the
+    sections return (``points``) for scoring; segmentation and every dimension are of the points
+    as built (``survey.cloud.points``).
     """
     from roverscan.cloud.colour import colour_points
     from roverscan.cloud.virtual_scans import virtual_scans
@@ -124,7 +124,6 @@ def write_survey_products(
     measurements = Measurements(
         list(overall) + list(space_dims) + list(opening_dims), {**overall.missing, **space_dims.missing}
     )
-    raw_points = points
     denoised = None
     if denoise and cloud.range_sigma_m is not None and segmentation.planes:
         # The delivered cloud: each surface's range noise averaged out along it (the dimensions
@@ -279,7 +278,6 @@ def write_survey_products(
         "products": [*products, "report.html"],
         "point_kinds": kinds,  # not for report.json: the plane kind per point, for scoring
         "points": points,  # not for report.json: the delivered points, for scoring
-        "raw_points": raw_points,  # not for report.json: the points as built, for scoring
     }
     if segmentation.reason:
         warnings.append(f"segmentation: {segmentation.reason}")
