@@ -25,6 +25,7 @@ from scipy.sparse import coo_matrix
 from scipy.sparse.csgraph import dijkstra
 from scipy.spatial import cKDTree
 
+from roverscan.slam import loop_kernels
 from roverscan.slam.config import SlamConfig
 from roverscan.slam.loops import (
     LoopSearchSettings,
@@ -320,8 +321,12 @@ class KeyframeGraph:
         loop taken as a shortcut of no length."""
         count = node + 1
         steps = np.maximum(np.diff(np.array(self.travelled[:count])), 1e-6)
-        chain = np.arange(count - 1)
         loops = [(lc.candidate, lc.query) for lc in self.loops if lc.query < count]
+        if loop_kernels.AVAILABLE:
+            first = np.array([a for a, _ in loops], dtype=np.int64)
+            second = np.array([b for _, b in loops], dtype=np.int64)
+            return np.asarray(loop_kernels.unclosed_path(steps, first, second, node))
+        chain = np.arange(count - 1)
         rows = np.concatenate([chain, np.array([a for a, _ in loops], dtype=np.intp)])
         cols = np.concatenate([chain + 1, np.array([b for _, b in loops], dtype=np.intp)])
         weights = np.concatenate([steps, np.full(len(loops), 1e-6)])

@@ -28,7 +28,7 @@ import numpy as np
 from numpy.typing import NDArray
 from scipy.spatial import cKDTree
 
-from roverscan.slam import kernels
+from roverscan.slam import kernels, loop_kernels
 from roverscan.slam.se2 import relative, transform_points, wrap_angle
 
 FloatArray = NDArray[np.float64]
@@ -48,6 +48,10 @@ _POINTWISE_MAX_HALF_CELLS = 25
 # the best elsewhere (farther than _COARSE_EXCLUSION_M) refused as ambiguous.
 _COARSE_RESOLUTION_M = 0.3
 _COARSE_EXCLUSION_M = 1.0
+
+
+# Points bucketed in square cells for the compiled nearest-point search (see _cell_index).
+_CellIndex = tuple[NDArray[np.int64], NDArray[np.int64], NDArray[np.int64], float, float, float, int, int]
 
 
 @dataclass(frozen=True)
@@ -110,18 +114,29 @@ class Submap:
         self._coarse: tuple[float, NDArray[np.float32], tuple[float, float]] | None = None
         self.points = np.ascontiguousarray(points, dtype=np.float64)
         self._tree: cKDTree | None = None
-        if normals is None:
-            normals = _normals(points, self.tree)
-        else:
-            # Returns whose scan gave no neighbours close enough for a normal (sparse beams far
-            # away, a lone return) take theirs from the submap's nearest points.
-            missing = np.flatnonzero(~np.isfinite(normals[:, 0]))
-            if len(missing):
-                normals = normals.copy()
-                normals[missing] = _normals(points, self.tree, at=missing)
-        self.normals = np.ascontiguousarray(normals, dtype=np.float64)
-        # The compiled ICP pairs returns through square cells as wide as its widest pairing limit.
-        self._cells = _cell_index(self.points, _ICP_STAGE_DISTANCES_M[0]) if kernels.AVAILABLE else None
+        # The normals and the ICP's cell index are made on the first refinement: about a third of
+        # the candidates fail the correlative search before it (Freiburg 079: 204 of 645).
+        self._given_normals = normals
+        self._normals: FloatArray | None = None
+        self._cells: _CellIndex | str | None = "pending"
+
+    @property
+    def normals(self) -> FloatArray:
+        """The points' unit surface normals (N, 2): the ones given, those missing (NaN) and all of
+        them when none were given estimated from the submap's nearest points."""
+        if self._normals is None:
+            normals = self._given_normals
+            if normals is None:
+                normals = _normals(self.points, self.tree)
+            else:
+                # Returns whose scan gave no neighbours close enough for a normal (sparse beams
+                # far away, a lone return) take theirs from the submap's nearest points.
+                missing = np.flatnonzero(~np.isfinite(normals[:, 0]))
+                if len(missing):
+                    normals = normals.copy()
+                    normals[missing] = _normals(self.points, self.tree, at=missing)
+            self._normals = np.ascontiguousarray(normals, dtype=np.float64)
+        return self._normals
 
     @property
     def tree(self) -> cKDTree:
@@ -227,6 +242,9 @@ class Submap:
         if weights is None:
             weights = np.ones(len(scan))
         stage_iterations = max(s.icp_iterations // 2, 1)
+        if isinstance(self._cells, str):
+            # The compiled ICP pairs returns through square cells as wide as its widest limit.
+            self._cells = _cell_index(self.points, _ICP_STAGE_DISTANCES_M[0]) if kernels.AVAILABLE else None
         if self._cells is not None:
             share, rms = kernels.loop_icp(
                 np.ascontiguousarray(scan, dtype=np.float64),
@@ -430,6 +448,10 @@ def scan_normals(points: FloatArray, half_window: int = 3, max_gap_m: float = 0.
     count = len(points)
     if count < 3:
         return np.full((count, 2), np.nan)
+    if loop_kernels.AVAILABLE:
+        return loop_kernels.scan_normals(
+            np.ascontiguousarray(points, dtype=np.float64), half_window, max_gap_m
+        )
     offsets = np.arange(-half_window, half_window + 1)
     unclipped = np.arange(count)[:, None] + offsets[None, :]
     index = np.clip(unclipped, 0, count - 1)
@@ -465,9 +487,7 @@ def _normals(
     return np.stack([-np.sin(direction), np.cos(direction)], axis=-1)
 
 
-def _cell_index(
-    points: FloatArray, cell_size: float
-) -> tuple[NDArray[np.int64], NDArray[np.int64], NDArray[np.int64], float, float, float, int, int]:
+def _cell_index(points: FloatArray, cell_size: float) -> _CellIndex:
     """Points bucketed in square cells of side ``cell_size`` as the compiled nearest-point search
     takes them (kernels.nearest_in_sparse_cells): the occupied cells' ids (row · columns +
     column, sorted), where each one's run starts, point indices in cell order, the cells' origin

@@ -1,0 +1,122 @@
+"""Compiled loops of the loop-closure search (numba; ``AVAILABLE`` is False without it, and the
+callers use their numpy / scipy formulation, which gives the same numbers to rounding).
+
+- ``scan_normals``: each return's normal from the scatter of its neighbours along the scan (the
+  numpy formulation in loops.scan_normals builds (N, 7, 2) temporaries: ~0.3 ms per 180-beam
+  keyframe, 0.25–0.3 s over Freiburg 079's 885 keyframes in submaps).
+- ``unclosed_path``: every keyframe's shortest path to the newest along the keyframe chain, the
+  accepted loops as shortcuts (Dijkstra; scipy's csgraph.dijkstra with its sparse matrix built
+  per search was ~1 ms per search on the SICK logs, 0.16 s of ACES's 2.7 s).
+"""
+
+from __future__ import annotations
+
+import heapq
+import math
+
+import numpy as np
+from numpy.typing import NDArray
+
+from roverscan.slam.kernels import AVAILABLE
+
+FloatArray = NDArray[np.float64]
+IntArray = NDArray[np.int64]
+
+
+def _scan_normals(points: FloatArray, half_window: int, max_gap_m: float) -> FloatArray:
+    """loops.scan_normals in one loop over the returns (see there)."""
+    count = points.shape[0]
+    normals = np.full((count, 2), np.nan)
+    width = 2 * half_window + 1
+    patch_x = np.empty(width)
+    patch_y = np.empty(width)
+    near = np.empty(width, dtype=np.bool_)
+    for n in range(count):
+        weight = 0.0
+        sum_x = 0.0
+        sum_y = 0.0
+        for k in range(width):
+            m = n - half_window + k
+            near[k] = False
+            if m < 0 or m >= count:
+                continue
+            dx = points[m, 0] - points[n, 0]
+            dy = points[m, 1] - points[n, 1]
+            patch_x[k] = dx
+            patch_y[k] = dy
+            if math.hypot(dx, dy) <= max_gap_m:
+                near[k] = True
+                weight += 1.0
+                sum_x += dx
+                sum_y += dy
+        if weight < 3:
+            continue
+        mean_x = sum_x / weight
+        mean_y = sum_y / weight
+        sxx = 0.0
+        syy = 0.0
+        sxy = 0.0
+        for k in range(width):
+            if near[k]:
+                cx = patch_x[k] - mean_x
+                cy = patch_y[k] - mean_y
+                sxx += cx * cx
+                syy += cy * cy
+                sxy += cx * cy
+        direction = 0.5 * math.atan2(2.0 * sxy, sxx - syy)
+        normals[n, 0] = -math.sin(direction)
+        normals[n, 1] = math.cos(direction)
+    return normals
+
+
+def _unclosed_path(steps: FloatArray, loop_first: IntArray, loop_second: IntArray, node: int) -> FloatArray:
+    """Shortest path (m) from ``node`` to every node 0 … len(steps) of a chain whose link k–k+1 is
+    ``steps[k]`` long, with the links ``loop_first[i]``–``loop_second[i]`` 1e-6 m long
+    (Dijkstra with a binary heap)."""
+    count = steps.shape[0] + 1
+    # The loop links of every node, as a compressed adjacency.
+    degree = np.zeros(count + 1, dtype=np.int64)
+    for i in range(loop_first.shape[0]):
+        degree[loop_first[i] + 1] += 1
+        degree[loop_second[i] + 1] += 1
+    start = np.cumsum(degree)
+    fill = start[:-1].copy()
+    other = np.empty(2 * loop_first.shape[0], dtype=np.int64)
+    for i in range(loop_first.shape[0]):
+        a = loop_first[i]
+        b = loop_second[i]
+        other[fill[a]] = b
+        fill[a] += 1
+        other[fill[b]] = a
+        fill[b] += 1
+    distance = np.full(count, np.inf)
+    done = np.zeros(count, dtype=np.bool_)
+    distance[node] = 0.0
+    heap = [(0.0, node)]
+    while len(heap) > 0:
+        d, u = heapq.heappop(heap)
+        if done[u]:
+            continue
+        done[u] = True
+        if u > 0 and d + steps[u - 1] < distance[u - 1]:
+            distance[u - 1] = d + steps[u - 1]
+            heapq.heappush(heap, (distance[u - 1], u - 1))
+        if u < count - 1 and d + steps[u] < distance[u + 1]:
+            distance[u + 1] = d + steps[u]
+            heapq.heappush(heap, (distance[u + 1], u + 1))
+        for p in range(start[u], start[u + 1]):
+            v = other[p]
+            if d + 1e-6 < distance[v]:
+                distance[v] = d + 1e-6
+                heapq.heappush(heap, (distance[v], v))
+    return distance
+
+
+if AVAILABLE:
+    from numba import njit
+
+    _scan_normals = njit(cache=True, nogil=True)(_scan_normals)
+    _unclosed_path = njit(cache=True, nogil=True)(_unclosed_path)
+
+scan_normals = _scan_normals
+unclosed_path = _unclosed_path

@@ -1,0 +1,52 @@
+"""The loop search's compiled loops (slam/loop_kernels.py) against their numpy / scipy
+formulation: the same scan normals, the same unclosed paths."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from scipy.sparse import coo_matrix
+from scipy.sparse.csgraph import dijkstra
+
+from roverscan.slam import loop_kernels, loops
+
+pytestmark = pytest.mark.skipif(not loop_kernels.AVAILABLE, reason="numba is not installed")
+
+
+def test_compiled_scan_normals_equal_the_numpy_ones(monkeypatch: pytest.MonkeyPatch) -> None:
+    rng = np.random.default_rng(2)
+    # A room's corner seen by a 180-beam scan, with noise, a gap and a lone far return.
+    angles = np.radians(np.linspace(-90, 90, 180))
+    ranges = np.where(np.abs(angles) < 0.6, 3.0 / np.cos(angles), 2.0 / np.abs(np.sin(angles)))
+    ranges = np.minimum(ranges, 12.0) + rng.normal(scale=0.005, size=len(angles))
+    points = np.stack([ranges * np.cos(angles), ranges * np.sin(angles)], axis=-1)
+    points = np.delete(points, np.arange(60, 70), axis=0)
+    points[100] = [20.0, 0.0]
+    compiled = loops.scan_normals(points)
+    monkeypatch.setattr(loop_kernels, "AVAILABLE", False)
+    reference = loops.scan_normals(points)
+    np.testing.assert_array_equal(np.isnan(compiled), np.isnan(reference))
+    assert np.isnan(reference[100]).all()  # the lone return has no close neighbours
+    finite = np.isfinite(reference[:, 0])
+    assert finite.sum() > 150
+    np.testing.assert_allclose(compiled[finite], reference[finite], atol=1e-9)
+
+
+def test_compiled_unclosed_path_equals_scipys_dijkstra() -> None:
+    rng = np.random.default_rng(5)
+    count = 300
+    steps = rng.uniform(0.0, 0.5, size=count - 1)
+    steps[::17] = 0.0  # standing keyframes (the back end floors them at 1e-6 m)
+    steps = np.maximum(steps, 1e-6)
+    first = rng.integers(0, count - 25, size=12)
+    second = np.minimum(first + rng.integers(20, 200, size=12), count - 1)
+    for node in (count - 1, 150):
+        compiled = loop_kernels.unclosed_path(steps, first.astype(np.int64), second.astype(np.int64), node)
+        chain = np.arange(count - 1)
+        rows = np.concatenate([chain, first])
+        cols = np.concatenate([chain + 1, second])
+        weights = np.concatenate([steps, np.full(len(first), 1e-6)])
+        graph = coo_matrix((weights, (rows, cols)), shape=(count, count)).tocsr()
+        reference = dijkstra(graph, directed=False, indices=node)
+        np.testing.assert_allclose(compiled, reference, rtol=1e-12, atol=1e-12)
+        assert compiled.max() > 5.0  # the far end of the chain is metres away
