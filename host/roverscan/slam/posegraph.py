@@ -71,16 +71,18 @@ class PoseGraph:
             raise RoverscanError(f"pose graph kernel width must be positive, got {kernel_width}")
         self.kernel: RobustKernel = kernel
         self.kernel_width = float(kernel_width)
-        self._poses: list[FloatArray] = []
-        # The poses as one array, made again only after a change (the back end reads them for
-        # every keyframe: building the array from 1500 nodes took ~0.25 ms per read).
-        self._pose_array: FloatArray | None = None
+        # Nodes and edges in arrays grown by doubling: the back end reads the poses for every
+        # keyframe and the edges for every optimisation (made from lists of 1500 small arrays
+        # that took ~0.4 ms per read on the Freiburg 079 log).
+        self._node_total = 0
+        self._pose_store = np.zeros((16, 3))
         self._anchored: set[int] = set()
-        self._edge_i: list[int] = []
-        self._edge_j: list[int] = []
-        self._edge_z: list[FloatArray] = []
-        self._edge_information: list[FloatArray] = []
-        self._edge_robust: list[bool] = []
+        self._edge_total = 0
+        self._store_i = np.zeros(16, dtype=np.intp)
+        self._store_j = np.zeros(16, dtype=np.intp)
+        self._store_z = np.zeros((16, 3))
+        self._store_information = np.zeros((16, 3, 3))
+        self._store_robust = np.zeros(16, dtype=bool)
 
     # --- building ---
     def add_node(self, pose: ArrayLike) -> int:
@@ -88,14 +90,16 @@ class PoseGraph:
         p = np.asarray(pose, dtype=np.float64).reshape(-1)
         if p.shape != (3,) or not np.all(np.isfinite(p)):
             raise RoverscanError(f"pose graph node must be a finite (x, y, yaw), got {pose!r}")
-        self._poses.append(p.copy())
-        self._pose_array = None
-        return len(self._poses) - 1
+        if self._node_total == len(self._pose_store):
+            self._pose_store = np.concatenate([self._pose_store, np.zeros_like(self._pose_store)])
+        self._pose_store[self._node_total] = p
+        self._node_total += 1
+        return self._node_total - 1
 
     def add_edge(self, i: int, j: int, z: ArrayLike, information: ArrayLike, robust: bool = False) -> int:
         """Add the measurement "x_j seen from x_i is z" (3,) with information (3, 3); returns its
         index. ``robust`` edges (loop closures) are down-weighted by the kernel when they disagree."""
-        count = len(self._poses)
+        count = self._node_total
         if not (0 <= i < count and 0 <= j < count) or i == j:
             raise RoverscanError(f"pose graph edge ({i}, {j}) must join two distinct nodes of {count}")
         z_arr = np.asarray(z, dtype=np.float64).reshape(-1)
@@ -107,41 +111,57 @@ class PoseGraph:
         omega = 0.5 * (omega + omega.T)
         if np.linalg.eigvalsh(omega)[0] < -1e-9 * max(1.0, float(np.abs(omega).max())):
             raise RoverscanError(f"pose graph edge ({i}, {j}) has an information matrix that is not PSD")
-        self._edge_i.append(int(i))
-        self._edge_j.append(int(j))
-        self._edge_z.append(z_arr.copy())
-        self._edge_information.append(omega)
-        self._edge_robust.append(bool(robust))
-        return len(self._edge_i) - 1
+        if self._edge_total == len(self._store_i):
+            self._store_i = np.concatenate([self._store_i, np.zeros_like(self._store_i)])
+            self._store_j = np.concatenate([self._store_j, np.zeros_like(self._store_j)])
+            self._store_z = np.concatenate([self._store_z, np.zeros_like(self._store_z)])
+            self._store_information = np.concatenate(
+                [self._store_information, np.zeros_like(self._store_information)]
+            )
+            self._store_robust = np.concatenate([self._store_robust, np.zeros_like(self._store_robust)])
+        k = self._edge_total
+        self._store_i[k] = int(i)
+        self._store_j[k] = int(j)
+        self._store_z[k] = z_arr
+        self._store_information[k] = omega
+        self._store_robust[k] = bool(robust)
+        self._edge_total += 1
+        return k
 
     def anchor(self, node: int) -> None:
         """Hold ``node`` at its current pose during optimisation."""
-        if not 0 <= node < len(self._poses):
-            raise RoverscanError(f"cannot anchor node {node}: the graph has {len(self._poses)} nodes")
+        if not 0 <= node < self._node_total:
+            raise RoverscanError(f"cannot anchor node {node}: the graph has {self._node_total} nodes")
         self._anchored.add(int(node))
 
     # --- reading ---
     @property
     def node_count(self) -> int:
         """Number of nodes."""
-        return len(self._poses)
+        return self._node_total
 
     @property
     def edge_count(self) -> int:
         """Number of edges."""
-        return len(self._edge_i)
+        return self._edge_total
 
     @property
     def poses(self) -> FloatArray:
         """Current node poses (N, 3), a copy."""
-        if self._pose_array is None:
-            self._pose_array = np.array(self._poses, dtype=np.float64).reshape(-1, 3)
-        return self._pose_array.copy()
+        return self._pose_store[: self._node_total].copy()
+
+    @property
+    def _edge_information(self) -> FloatArray:
+        """Every edge's information (E, 3, 3), a read-only view."""
+        view = self._store_information[: self._edge_total]
+        view.flags.writeable = False
+        return view
 
     def set_pose(self, node: int, pose: ArrayLike) -> None:
         """Replace a node's current estimate (for example with a better initial guess)."""
-        self._poses[node] = np.asarray(pose, dtype=np.float64).reshape(3).copy()
-        self._pose_array = None
+        if not 0 <= node < self._node_total:
+            raise RoverscanError(f"no node {node}: the graph has {self._node_total} nodes")
+        self._pose_store[node] = np.asarray(pose, dtype=np.float64).reshape(3)
 
     def edge_errors(self, poses: FloatArray | None = None) -> tuple[FloatArray, FloatArray]:
         """Errors e_ij (E, 3) and squared Mahalanobis errors χ² (E,) of every edge at ``poses``."""
@@ -228,20 +248,20 @@ class PoseGraph:
             damping = max(damping / 10.0, 1e-12)
             if relative_drop < tolerance or float(np.abs(step).max()) < step_tolerance:
                 break
-        self._poses = [p.copy() for p in x]
-        self._pose_array = None
+        self._pose_store[:count] = x
         return x, OptimizationReport(iterations, initial_cost, cost, w)
 
     # --- internals ---
     def _edge_arrays(
         self,
     ) -> tuple[NDArray[np.intp], NDArray[np.intp], FloatArray, FloatArray, NDArray[np.bool_]]:
+        count = self._edge_total
         return (
-            np.array(self._edge_i, dtype=np.intp),
-            np.array(self._edge_j, dtype=np.intp),
-            np.array(self._edge_z, dtype=np.float64).reshape(-1, 3),
-            np.array(self._edge_information, dtype=np.float64).reshape(-1, 3, 3),
-            np.array(self._edge_robust, dtype=bool),
+            self._store_i[:count].copy(),
+            self._store_j[:count].copy(),
+            self._store_z[:count].copy(),
+            self._store_information[:count].copy(),
+            self._store_robust[:count].copy(),
         )
 
     def _kernel(self, chi2: FloatArray) -> tuple[FloatArray, FloatArray]:
