@@ -43,3 +43,33 @@ def test_map_keyframes_draw_every_keyframe_of_a_path_that_never_returns() -> Non
     for x in np.arange(0.0, 10.0, 0.6):  # farther apart than the spacing
         graph.graph.add_node(np.array([x, 0.0, 0.0]))
     assert graph.map_keyframes() == list(range(graph.graph.node_count))
+
+
+def test_map_box_holds_every_drawn_return_and_little_more() -> None:
+    rng = np.random.default_rng(8)
+    graph = KeyframeGraph(SlamConfig())
+    for k in range(30):
+        pose = np.array([0.3 * k, 0.1 * np.sin(k), rng.uniform(-np.pi, np.pi)])
+        points = rng.uniform(-4.0, 4.0, size=(200, 2)) * [1.0, 0.5]
+        graph.add(k, pose, points if k != 7 else np.zeros((0, 2)))
+    drawn = [k for k in range(30) if k % 3]
+    lower, upper = graph.map_box(drawn)
+    poses = graph.graph.poses
+    moved = np.concatenate(
+        [
+            np.stack(
+                [
+                    poses[k, 0] + np.cos(poses[k, 2]) * p[:, 0] - np.sin(poses[k, 2]) * p[:, 1],
+                    poses[k, 1] + np.sin(poses[k, 2]) * p[:, 0] + np.cos(poses[k, 2]) * p[:, 1],
+                ],
+                axis=-1,
+            )
+            for k in drawn
+            for p in [graph.points[k]]
+        ]
+    )
+    exact_lower = np.minimum(moved.min(axis=0), poses[:, :2].min(axis=0))
+    exact_upper = np.maximum(moved.max(axis=0), poses[:, :2].max(axis=0))
+    assert np.all(lower <= exact_lower + 1e-12) and np.all(upper >= exact_upper - 1e-12)
+    # The keyframes' rotated boxes reach beyond their returns by at most the boxes' half-diagonal.
+    assert np.all(exact_lower - lower < 4.5) and np.all(upper - exact_upper < 4.5)

@@ -103,6 +103,7 @@ class KeyframeGraph:
     optimizations: int = 0
     pending_loops: int = 0
     _normals: list[FloatArray | None] = field(default_factory=list)
+    _corners: list[FloatArray] = field(default_factory=list)  # each keyframe's box of returns (4, 2)
     _last_search: int = -1
     _last_search_accepted: bool = False
     _submaps: dict[int, tuple[FloatArray, Submap]] = field(default_factory=dict)
@@ -142,6 +143,12 @@ class KeyframeGraph:
         self.scan_index.append(scan_index)
         self.points.append(np.asarray(points, dtype=np.float64))
         self._normals.append(None)
+        kept = self.points[-1]
+        if len(kept):
+            (x0, y0), (x1, y1) = kept.min(axis=0), kept.max(axis=0)
+            self._corners.append(np.array([[x0, y0], [x1, y0], [x1, y1], [x0, y1]]))
+        else:
+            self._corners.append(np.zeros((4, 2)))
         self.loop_usable.append(bool(turn_rad <= self.config.loop_max_turn_during_scan_rad))
         self.turns.append(float(turn_rad))
         self.front_poses.append(np.asarray(front_pose, dtype=np.float64).copy())
@@ -264,6 +271,24 @@ class KeyframeGraph:
         self.front_poses[-1] = poses[-1].copy()
         self.drawn = list(poses)
         return poses[-1]
+
+    def map_box(self, keyframes: list[int]) -> tuple[FloatArray, FloatArray]:
+        """A box (lower, upper corner) holding the returns of ``keyframes`` at their optimised
+        poses and those poses: the corners of each keyframe's box of returns moved by its pose,
+        without moving every return (a keyframe turned against the map's axes reaches a little
+        beyond its returns; the union over a map's keyframes is nearly the returns' own box)."""
+        poses = self.graph.poses
+        lower, upper = poses[:, :2].min(axis=0), poses[:, :2].max(axis=0)
+        if not keyframes:
+            return lower, upper
+        chosen = np.asarray(keyframes, dtype=np.intp)
+        corners = np.stack([self._corners[k] for k in chosen])  # (K, 4, 2)
+        c, s = np.cos(poses[chosen, 2])[:, None], np.sin(poses[chosen, 2])[:, None]
+        x = poses[chosen, 0][:, None] + c * corners[..., 0] - s * corners[..., 1]
+        y = poses[chosen, 1][:, None] + s * corners[..., 0] + c * corners[..., 1]
+        lower = np.minimum(lower, [x.min(), y.min()])
+        upper = np.maximum(upper, [x.max(), y.max()])
+        return lower, upper
 
     def map_keyframes(self) -> list[int]:
         """The keyframes a rebuilt map is drawn from, in order: every keyframe, except that where

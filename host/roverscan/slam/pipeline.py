@@ -601,12 +601,9 @@ def rebuilt_map(
     levels = new_map_levels(config, (float(poses[0, 0]), float(poses[0, 1])))
     drawn = keyframes.map_keyframes()
     # Grown once to hold every drawn return (grown scan by scan, the grids were copied several
-    # times per rebuild: ~40 % of a rebuild's time on the ACES log); the box from each keyframe's
-    # own box, so no array of all the returns is made.
-    lower, upper = poses[:, :2].min(axis=0), poses[:, :2].max(axis=0)
-    for k in drawn:
-        moved = transform_points(poses[k], keyframes.points[k])
-        lower, upper = np.minimum(lower, moved.min(axis=0)), np.maximum(upper, moved.max(axis=0))
+    # times per rebuild: ~40 % of a rebuild's time on the ACES log); the box from the corners of
+    # each keyframe's own box of returns (KeyframeGraph.map_box), so no return is moved twice.
+    lower, upper = keyframes.map_box(drawn)
     for grid in levels:
         grid.ensure_contains(lower, upper, margin_m=4 * grid.resolution)
         grid.defer_probability()  # computed once at the end
