@@ -105,9 +105,10 @@ def test_aces_first_300_scans_with_drifting_odometry_stay_within_measured_bounds
     odometry = drifting_odometry(stamps, reference)
     result = run_slam(scans, odometry, Mount(), SICK_LOG_CONFIG)
     translation, rotation = relative_pose_errors(result.poses, reference, consecutive_pairs(len(scans)))
-    # Measured: 0.031 ± 0.030 m and 0.51 ± 0.64° (ACES here moves 0.73 m and 15° between scans).
-    assert translation.mean() < 0.05
-    assert math.degrees(rotation.mean()) < 0.8
+    # Measured: 0.015 ± 0.012 m and 0.28 ± 0.25° (ACES here moves 0.73 m and 15° between scans);
+    # with the rover's range weights (r½ = 2 m, residual σ 0.4) 0.016 m and 0.39 ± 0.36°.
+    assert translation.mean() < 0.02
+    assert math.degrees(rotation.mean()) < 0.33
     assert result.degeneracy.shape == (300,) and np.all(result.degeneracy[1:] > 0)
 
 

@@ -55,11 +55,19 @@ SICK_LOG_CONFIG = SlamConfig(
     # (−0.05: consecutive 0.019 m but 3 of 5; with 2.5× noisier odometry Freiburg 0.0122 →
     # 0.0087 m). The map keeps a passing person's cells ~20 passes instead of ~5.
     log_odds_free=-0.1,
-    # With those, the scan's grid residual σ 0.4 instead of 0.3 (its information against the
-    # odometry prior's), at 06659b2's loop search: consecutive ACES 0.0191–0.0208 → 0.0173–0.0190 m
-    # over odometry seeds default and 1–8, Freiburg 079 0.0080 → 0.0056 m, 0.24 → 0.20°; loops
-    # within 0.05 m with all nine seeds as before, Freiburg 079's 0.0351 → 0.0322 m (docs/slam.md).
-    scan_residual_sigma=0.4,
+    # Their range noise is flat (~1 cm at every range), not the rover's 1 % of range: the grid match
+    # weighs a return 1/(1 + (r/15 m)²) instead of 1/(1 + (r/2 m)²), so the far returns, whose
+    # lever arm fixes the heading, count (the weights only model the footprint and the map's
+    # poorer far surfaces). The mean weight of a return goes from ~0.45 to ~0.95 on both logs, so
+    # the grid residual σ goes 0.4 → 0.6 (0.4·√2.2) to keep the scan's total information against
+    # the odometry prior's: only how it spreads over the returns changes. Consecutive errors over
+    # odometry seeds default and 1–8, ACES 0.0175–0.0190 m / 0.34–0.37° → 0.0166–0.0184 m /
+    # 0.27–0.29°, loops within 0.05 m with all nine; Freiburg 079 0.0056 → 0.0056 m, 0.20 → 0.22°,
+    # loops 0.0322 → 0.0401 m. With odometry 2.5× noisier ACES's loop pairs are 0.041–0.061 m
+    # over five seeds (were 0.21–8.0 m on four of them; docs/slam.md). Unweighted, the same σ:
+    # ACES 0.27–0.30°, Freiburg 0.23°.
+    range_weight_m=15.0,
+    scan_residual_sigma=0.6,
     # Their noise does not grow with range: the loop ICP weighs every return alike (range weights
     # lost ACES's loops, 0.049 → 0.23 m; Freiburg 079 0.0390 → 0.0395 m).
     loop_range_weight_m=None,
