@@ -95,6 +95,10 @@ class LogOddsGrid:
         # every update, so the matcher's many reads cost no exponentials.
         self.probability = np.full((cells, cells), 0.5, dtype=np.float32)
         self._probability_deferred = False
+        # Whether every probability is 1 / (1 + e^−l) of its log-odds computed in double precision
+        # (after refresh_probability, until the next update, whose free cells follow from their
+        # old probability instead).
+        self._probability_exact = True
         self.log_odds_free = float(log_odds_free)
         self.log_odds_occupied = float(log_odds_occupied)
         self.log_odds_limit = float(log_odds_limit)
@@ -183,6 +187,7 @@ class LogOddsGrid:
             np.reciprocal(block, out=block)
             self.probability[first : first + _PROBABILITY_ROWS] = block
         self._probability_deferred = False
+        self._probability_exact = True
 
     def update(self, sensor_xy: FloatArray, endpoints: FloatArray, free_endpoints: FloatArray) -> None:
         """Hector's map update: cells the beams crossed become freer, the end cells more occupied.
@@ -193,6 +198,7 @@ class LogOddsGrid:
         """
         if len(endpoints) == 0:
             return
+        self._probability_exact = False
         res = self.resolution
         if kernels.AVAILABLE:
             lower, upper = kernels.box_around(endpoints, sensor_xy)
@@ -264,7 +270,11 @@ class LogOddsGrid:
         rows = np.flatnonzero(observed.any(axis=1))
         cols = np.flatnonzero(observed.any(axis=0))
         r0, r1, c0, c1 = rows[0], rows[-1] + 1, cols[0], cols[-1] + 1
-        crop = self.log_odds[r0:r1, c0:c1].astype(np.float64)
-        probabilities = (1.0 / (1.0 + np.exp(-crop))).astype(np.float32)
+        if self._probability_exact and not self._probability_deferred:
+            # A rebuilt map's probabilities were just computed from its log-odds (the same numbers).
+            probabilities = self.probability[r0:r1, c0:c1].copy()
+        else:
+            crop = self.log_odds[r0:r1, c0:c1].astype(np.float64)
+            probabilities = (1.0 / (1.0 + np.exp(-crop))).astype(np.float32)
         origin = (float(self.origin[0] + c0 * self.resolution), float(self.origin[1] + r0 * self.resolution))
         return OccupancyGrid(self.resolution, origin, probabilities)
