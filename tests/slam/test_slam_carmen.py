@@ -22,6 +22,7 @@ from roverscan.slam.evaluation import (
     drifting_odometry,
     relative_pose_errors,
 )
+from roverscan.slam.pipeline import residual_sigma
 
 ACES = Path("/work/shared/datasets/aces-corrected.log.gz")
 
@@ -149,3 +150,18 @@ def test_bad_input_is_a_one_line_error() -> None:
     scans[2].stamp = scans[1].stamp
     with pytest.raises(RoverscanError, match="scan 2"):
         run_slam(scans, None, Mount())
+
+
+@pytest.mark.parametrize(
+    ("beams", "factor"), [(180, 1.0), (181, 1.0), (360, math.sqrt(2.0)), (361, math.sqrt(2.0))]
+)
+def test_the_sick_residual_sigma_keeps_the_information_per_degree_of_fan(
+    tmp_path: Path, beams: int, factor: float
+) -> None:
+    log = read_carmen(write_log(tmp_path / "c.log", [flaser(beams, 1.0)]))
+    scan = log.scans[0]
+    # 180 / 181 beams over 180° are 1° apart (the σ's reference), 360 / 361 half a degree.
+    sigma = residual_sigma(scan, SICK_LOG_CONFIG)
+    assert sigma == pytest.approx(SICK_LOG_CONFIG.scan_residual_sigma * factor, rel=0.01)
+    # The rover's settings take σ as given whatever the spacing.
+    assert residual_sigma(scan, SlamConfig()) == SlamConfig().scan_residual_sigma

@@ -90,6 +90,13 @@ class SlamConfig(BaseModel):
         description="Noise of one map residual 1 − M(S_i(ξ)); sets how much the scan is trusted "
         "against the odometry prior (the scan information is H / σ²).",
     )
+    scan_residual_beam_spacing_rad: Positive | None = Field(
+        default=None,
+        description="Beam spacing scan_residual_sigma is meant for. A scan whose beams are closer "
+        "(a 0.5° SICK against 1°) has its residual σ scaled by √(this / spacing), so its information "
+        "per degree of fan stays the same: neighbouring returns closer than a map cell read the same "
+        "cells, so their residuals are not independent. None: σ as given for any spacing.",
+    )
     range_weight_m: Positive | None = Field(
         default=2.0,
         description="Range at which a return's weight in the matching halves (weights 1/(1+(r/r½)²)); "

@@ -131,6 +131,20 @@ def range_weights(ranges: FloatArray, half_weight_range_m: float | None) -> Floa
     return 1.0 / (1.0 + (ranges / half_weight_range_m) ** 2)
 
 
+def residual_sigma(scan: LaserScan, config: SlamConfig) -> float:
+    """The grid residual σ for a scan: ``scan_residual_sigma``, scaled by √(reference / spacing)
+    where the scan's beams (median angle step) are closer than ``scan_residual_beam_spacing_rad``
+    — returns closer than a map cell read the same cells, so a denser scan says no more per
+    degree of fan than the reference one."""
+    reference = config.scan_residual_beam_spacing_rad
+    if reference is None or len(scan.angles) < 2:
+        return config.scan_residual_sigma
+    spacing = float(np.median(np.abs(np.diff(scan.angles))))
+    if spacing <= 0.0 or spacing >= 0.99 * reference:
+        return config.scan_residual_sigma
+    return config.scan_residual_sigma * float(np.sqrt(reference / spacing))
+
+
 def _check_scans(scans: Sequence[LaserScan]) -> FloatArray:
     if len(scans) == 0:
         raise RoverscanError("run_slam needs at least one horizontal scan, got none")
@@ -321,7 +335,7 @@ def match_with_prior(
         predicted if start is None else start,
         predicted if prior_information is not None else None,
         prior_information,
-        config.scan_residual_sigma,
+        residual_sigma(scan, config),
         config.iterations_per_level,
         config.iterations_finest,
         config.convergence_m,
