@@ -71,7 +71,7 @@ SICK_LOG_CONFIG = SlamConfig(
     scan_residual_sigma=0.6,
     # That σ is for 1° beams (ACES, 180 over 180°); a 0.5° scan (Freiburg 079, 361) has twice the
     # returns per degree, whose neighbours share map cells: σ × √2 for it keeps the information per
-    # degree of fan (Freiburg 079 0.0056 m / 0.224° → 0.0037 m / 0.178°, loops 0.0401 → 0.0367 m;
+    # degree of fan (Freiburg 079 0.0056 m / 0.224° → 0.0038 m / 0.177°, loops 0.0401 → 0.0399 m;
     # ACES unchanged).
     scan_residual_beam_spacing_rad=math.radians(1.0),
     # Their noise does not grow with range: the loop ICP weighs every return alike (range weights
