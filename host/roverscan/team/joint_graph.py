@@ -16,17 +16,22 @@ the other rovers' observations say they should:
   give the opposite edges, so mutual bearings fix the relative heading;
 - **UWB edges**: a range at t, linearised about the current estimate along the line between the
   antennas (rank-one information 1/σ² along it, the meeting's pair bias β taken off);
-- **scan-matching edges**: every other keyframe of B matched against a submap of A's nearest
+- **scan-matching edges**: every fourth keyframe of B matched against a submap of A's nearest
   keyframes (the SLAM's own loop-closure matcher: correlative search, point-to-line ICP, inlier,
   rms and ambiguity checks), for every pair of placed rovers, wherever their keyframes lie within
-  ``SCAN_MATCH_RADIUS_M`` of each other in the placement; and every other keyframe of B matched
+  ``SCAN_MATCH_RADIUS_M`` of each other in the placement; and every fourth keyframe of B matched
   scan-to-map against A's whole occupancy grid (occupied cells) in a tight window (±0.3 m, ±2°)
   around its placement, so that B's route is tied to A's map wherever A saw it from afar. A match
   tells where B is, not which way it faces (``position_only``), and the matches of a pair taken
-  close together along B's travel share one match's information (``_independent_shares``).
+  close together along B's travel share one match's information (``_independent_shares``);
+- **wall-line edges**: every long straight wall among the placed rovers' keyframe returns is a
+  node, and every keyframe that sees it is tied to it across the wall and in heading
+  (``wall_lines``): a corridor wall both rovers saw is one line, so the placed rover's walls far
+  from the meeting must lie on the reference's, and each rover's own slow drift across it bends out.
 
 All inter-rover edges are robust (the pose graph's Cauchy kernel); the graph is solved by
-``slam.posegraph``. A rover's corrected trajectory is its SLAM pose_at with the node corrections
+``slam.posegraph``, and the solution is then laid back onto the reference rover's own trajectory as
+a whole (``_reference_gauge``). A rover's corrected trajectory is its SLAM pose_at with the node corrections
 (survey ← map, per node) interpolated in time, so every sample between nodes moves smoothly.
 """
 
@@ -49,6 +54,7 @@ from roverscan.slam.posegraph import PoseGraph
 from roverscan.slam.se2 import PoseTrack, compose, inverse, relative, transform_points
 from roverscan.team.observations import FloatArray, sightings_array
 from roverscan.team.relative_pose import UWB_SIGMA_M, _with_turn_rate_sigma
+from roverscan.team.wall_lines import KeyframeView, find_wall_lines, line_sightings, near_points
 
 if TYPE_CHECKING:
     from roverscan.cloud.build import Cloud
@@ -59,8 +65,11 @@ PoseAt = Callable[[FloatArray], FloatArray]
 
 # Keyframes of two rovers this close in the placement are matched scan to submap.
 SCAN_MATCH_RADIUS_M = 2.0
-# Every this many keyframes of the matched rover is tried (neighbours see nearly the same).
-SCAN_MATCH_STRIDE = 2
+# Every this many keyframes of the matched rover is tried (neighbours see nearly the same, and
+# matches within MATCH_CORRELATION_M share one's information anyway). 4 instead of 2, with the
+# wall lines, on cached maps (seeds 7/1/8 × four scenarios): the same figures within noise
+# (aligned meeting error 1.58 -> 1.52 cm mean, placed walls 3.48 -> 3.41 cm) at half the matching.
+SCAN_MATCH_STRIDE = 4
 # A's submap holds its nearest keyframe and this many either side.
 SUBMAP_HALF_KEYFRAMES = 3
 # UWB ranges are pooled over this long (s): both radios range at ~10 Hz each.
@@ -105,6 +114,11 @@ MATCH_CORRELATION_M = 3.0
 # own keyframes matched to its own grid scatter by 0.3–0.7° in heading. The heading is left to the
 # meeting (mutual bearings); the matches keep their position information (``position_only``).
 MATCH_HEADING = False
+# Long straight walls as line nodes, tied to every keyframe that sees them (``wall_lines``).
+WALL_LINES = True
+# After solving, the survey is laid back onto the reference rover's own trajectory as a whole
+# (``_reference_gauge``) instead of staying pinned at its first pose.
+REGAUGE = True
 # Observation instants closer than this to an existing node share it.
 NODE_MERGE_S = 1e-3
 
@@ -149,6 +163,7 @@ class JointGraph:
     initial_cost: float
     final_cost: float
     _pose_at: dict[str, PoseAt] = field(default_factory=dict, repr=False)
+    wall_lines: int = 0  # straight walls held as line nodes
     # Clouds built again from the corrected trajectories (survey frame), by rover.
     rebuilt_clouds: dict[str, Cloud] = field(default_factory=dict, repr=False)
 
@@ -184,6 +199,7 @@ class JointGraph:
             "nodes": {r: len(c.nodes) for r, c in self.chains.items()},
             "edges": dict(self.edge_counts),
             "scan_matches": dict(self.scan_matches),
+            "wall_lines": self.wall_lines,
             "downweighted_edges": dict(self.downweighted),
             "iterations": self.iterations,
             "cost": {"initial": round(self.initial_cost, 2), "final": round(self.final_cost, 2)},
@@ -379,7 +395,7 @@ def optimise_team(
 
     graph = PoseGraph()
     chains: dict[str, RoverChain] = {}
-    counts = {"trajectory": 0, "sighting": 0, "uwb": 0, "scan_match": 0}
+    counts = {"trajectory": 0, "sighting": 0, "uwb": 0, "scan_match": 0, "wall_line": 0}
     kinds: list[str] = []
     for rover in placed:
         keyframes = keyframe_scans(rover)
@@ -448,6 +464,8 @@ def optimise_team(
             kinds += ["scan_match"] * len(edges)
             scan_matches[f"{a_id}-{b_id}"] = len(edges)
 
+    line_count = _add_wall_lines(graph, placed, chains, poses, kinds) if WALL_LINES else 0
+
     optimised, report = graph.optimize_with_report(max_iterations=30)
     for kind in kinds:
         counts[kind] += 1
@@ -458,6 +476,8 @@ def optimise_team(
         if k != "trajectory"
     }
     corrected = {r: optimised[c.nodes] for r, c in chains.items()}
+    if REGAUGE:
+        corrected = _reference_gauge(by_id[reference], placements[reference], chains[reference], corrected)
     pose_at = {r: _corrected_pose_at(by_id[r], placements[r], c, corrected[r]) for r, c in chains.items()}
     return JointGraph(
         chains,
@@ -469,7 +489,58 @@ def optimise_team(
         report.initial_cost,
         report.final_cost,
         pose_at,
+        wall_lines=line_count,
     )
+
+
+def _reference_gauge(
+    reference: RoverMap, placement: FloatArray, chain: RoverChain, corrected: dict[str, FloatArray]
+) -> dict[str, FloatArray]:
+    """Every corrected trajectory moved by the one rigid motion that lays the reference rover's
+    corrected trajectory back onto its own SLAM trajectory (``trajectory_fit`` over its scans).
+    The graph's anchor, the reference's first node, only fixes the solver's gauge: where the graph
+    bends the reference's route, pinning its first pose turns the whole survey about it, and the
+    survey frame — the reference's map frame — drifts from the map the reference made."""
+    stamps = reference.slam.stamps
+    correction = PoseTrack(chain.stamps, compose(corrected[reference.rover_id], inverse(chain.initial)))
+    placed = compose(placement, reference.slam.pose_at(stamps))
+    gauge = trajectory_fit(compose(correction.at(stamps), placed), placed)
+    return {r: compose(gauge, poses) for r, poses in corrected.items()}
+
+
+def _add_wall_lines(
+    graph: PoseGraph,
+    placed: Sequence[RoverMap],
+    chains: dict[str, RoverChain],
+    poses: FloatArray,
+    kinds: list[str],
+) -> int:
+    """The long straight walls of the placed rovers' keyframes as line nodes, and every keyframe's
+    sighting of one as an edge (``wall_lines``); returns how many lines were added."""
+    views: dict[str, list[KeyframeView]] = {}
+    for rover in placed:
+        chain = chains[rover.rover_id]
+        mount = rover.config.horizontal_lidar.mount
+        mount_xy = np.array([mount.x_m, mount.y_m])
+        views[rover.rover_id] = []
+        for node, keyframe in zip(chain.keyframe_nodes, chain.keyframes, strict=True):
+            near = near_points(keyframe.points, mount_xy)
+            if len(near):
+                views[rover.rover_id].append(
+                    KeyframeView(int(node), near, transform_points(poses[node], near), mount_xy)
+                )
+    survey_points = [v.survey for rover_views in views.values() for v in rover_views]
+    lines = find_wall_lines(np.concatenate(survey_points)) if survey_points else []
+    if not lines:
+        return 0
+    line_nodes = [graph.add_node(line.pose) for line in lines]
+    for rover in placed:
+        sigma = rover.config.horizontal_lidar.spec.range_sigma
+        for sighting in line_sightings(lines, views[rover.rover_id], poses, sigma):
+            node = line_nodes[sighting.line]
+            graph.add_edge(node, sighting.node, sighting.z, sighting.information, robust=True)
+            kinds.append("wall_line")
+    return len(lines)
 
 
 def well_constrained(information: FloatArray) -> FloatArray:

@@ -1,0 +1,125 @@
+"""Straight walls as line landmarks of the joint graph: finding long walls among keyframe returns,
+a keyframe's sighting of one as an edge, and that edge bending a drifted trajectory straight."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from roverscan.config.rover import LidarSpec
+from roverscan.slam.posegraph import PoseGraph
+from roverscan.slam.se2 import inverse, relative, transform_points
+from roverscan.team.wall_lines import (
+    LINE_MIN_LENGTH_M,
+    KeyframeView,
+    find_wall_lines,
+    line_sightings,
+    wall_sighting,
+)
+
+SPEC = LidarSpec()
+
+
+def _wall(a: tuple[float, float], b: tuple[float, float], step: float = 0.02, gaps=()) -> np.ndarray:
+    """Points every ``step`` m along the segment a–b, with the (start, end) stretches in ``gaps``
+    (metres from a) left out, and 3 mm of noise across."""
+    a_, b_ = np.asarray(a, float), np.asarray(b, float)
+    length = float(np.linalg.norm(b_ - a_))
+    s = np.arange(0.0, length, step)
+    keep = np.ones(len(s), dtype=bool)
+    for g0, g1 in gaps:
+        keep &= ~((s >= g0) & (s <= g1))
+    u = (b_ - a_) / length
+    n = np.array([-u[1], u[0]])
+    rng = np.random.default_rng(len(s))
+    return a_ + s[keep, None] * u + rng.normal(0.0, 0.003, keep.sum())[:, None] * n
+
+
+def _line_offset(pose: np.ndarray, point: np.ndarray) -> float:
+    """Signed distance of ``point`` from the line through ``pose`` along its yaw."""
+    return float(-(point[0] - pose[0]) * math.sin(pose[2]) + (point[1] - pose[1]) * math.cos(pose[2]))
+
+
+def test_long_walls_are_found_and_short_ones_are_not() -> None:
+    turn = math.radians(17.0)  # not along the axes
+    rot = np.array([[math.cos(turn), -math.sin(turn)], [math.sin(turn), math.cos(turn)]])
+    corridor = [
+        _wall((0.0, 0.0), (30.0, 0.0), gaps=[(6.0, 6.9), (20.0, 20.9)]),  # doors
+        _wall((0.0, 2.4), (30.0, 2.4)),
+        _wall((10.0, 2.4), (10.0, 2.4 + LINE_MIN_LENGTH_M / 2)),  # a short wall
+        np.random.default_rng(1).uniform([0.0, 0.3], [30.0, 2.1], (400, 2)),  # clutter
+    ]
+    points = np.concatenate(corridor) @ rot.T
+    lines = find_wall_lines(points)
+    assert len(lines) == 2
+    by_offset = sorted(lines, key=lambda ln: _line_offset(np.array([0.0, 0.0, turn]), ln.pose[:2]))
+    for line, y in zip(by_offset, (0.0, 2.4), strict=True):
+        direction = math.remainder(line.pose[2] - turn, math.pi)
+        assert abs(direction) < math.radians(0.05)
+        assert abs(_line_offset(np.array([0.0, 0.0, turn]), line.pose[:2]) - y) < 0.005
+        assert line.end_m - line.start_m > 29.0  # the doors do not cut it
+
+
+def test_collinear_walls_far_apart_are_separate_lines() -> None:
+    points = np.concatenate([_wall((0.0, 0.0), (10.0, 0.0)), _wall((14.0, 0.0), (24.0, 0.0))])
+    lines = find_wall_lines(points)
+    assert len(lines) == 2
+    assert all(9.5 < ln.end_m - ln.start_m < 10.5 for ln in lines)
+
+
+def test_a_sighting_places_the_keyframe_across_the_wall_and_in_heading_only() -> None:
+    line = np.array([5.0, 1.0, math.radians(10.0)])  # the wall, in the survey frame
+    truth = np.array([3.0, -0.2, math.radians(25.0)])  # the keyframe where it really is
+    # The keyframe's returns of the wall, in base_link.
+    wall = _wall((-5.0, 0.0), (5.0, 0.0))
+    wall_survey = transform_points(line, wall)
+    points = transform_points(inverse(truth), wall_survey)
+    points = points[np.hypot(points[:, 0], points[:, 1]) < 3.0]
+    # The graph's current estimate of the keyframe is off, mostly along the wall.
+    estimate = truth + np.array([0.3, 0.05, math.radians(0.4)])
+    result = wall_sighting(line, estimate, points, np.zeros(2), SPEC.range_sigma)
+    assert result is not None
+    z, information = result
+    expected = relative(line, truth)
+    assert abs(z[1] - expected[1]) < 0.002  # across the wall: where it truly is
+    assert abs(math.remainder(z[2] - expected[2], 2 * math.pi)) < math.radians(0.05)
+    along = np.array([math.cos(z[2]), -math.sin(z[2]), 0.0])  # along the wall in the error frame
+    across = np.array([math.sin(z[2]), math.cos(z[2]), 0.0])
+    assert along @ information @ along < 1e-3 * (across @ information @ across)
+
+
+def test_line_edges_bend_a_drifted_route_back_onto_its_wall() -> None:
+    # A rover drove 20 m along a straight wall 1.2 m to its left; its SLAM drifted 0.2° to the
+    # left over the route, so its later poses lie up to ~3.5 cm off across the wall.
+    n = 41
+    xs = np.linspace(0.0, 20.0, n)
+    truth = np.column_stack([xs, np.zeros(n), np.zeros(n)])
+    drift = np.radians(0.2) * xs / 20.0
+    slam = truth.copy()
+    slam[:, 2] = drift
+    slam[1:, 1] = np.cumsum(np.diff(xs) * np.sin(drift[:-1]))
+    wall = _wall((-3.0, 1.2), (23.0, 1.2))
+    views = []
+    graph = PoseGraph()
+    for k in range(n):
+        graph.add_node(slam[k])
+        local = transform_points(inverse(truth[k]), wall)
+        local = local[np.hypot(local[:, 0], local[:, 1]) < 4.0]
+        views.append(KeyframeView(k, local, transform_points(slam[k], local), np.zeros(2)))
+    for k in range(n - 1):  # loose odometry: the wall is what straightens it
+        z = relative(slam[k], slam[k + 1])
+        graph.add_edge(k, k + 1, z, np.diag([1e4, 1e4, 1e6]))
+    graph.anchor(0)
+    lines = find_wall_lines(np.concatenate([v.survey for v in views]))
+    assert len(lines) == 1
+    line_node = graph.add_node(lines[0].pose)
+    sightings = line_sightings(lines, views, graph.poses, SPEC.range_sigma)
+    assert len(sightings) == n
+    for s in sightings:
+        graph.add_edge(line_node, s.node, s.z, s.information, robust=True)
+    before = np.abs(slam[:, 1]).max()
+    corrected = graph.optimize()[:n]
+    assert before > 0.03
+    assert np.abs(corrected[:, 1]).max() < 0.005
+    assert np.abs(corrected[:, 2]).max() < math.radians(0.05)  # the drift was up to 0.2°
