@@ -37,6 +37,15 @@ SICK_LOG_CONFIG = SlamConfig(
     # 0.037 m; docs/slam.md).
     loop_search_radius_m=5.0,
     loop_window_m=2.0,
+    # A keyframe every 1 m or 0.5 rad instead of the rover's 0.3 m / 0.25 rad: a 25 m, 180° fan
+    # 1 m further on still sees nearly all it saw (ACES's scans are 0.73 m apart, so every one was
+    # a keyframe with its loop search). At 0cdfbc5 over odometry seeds default, 1, 2: Freiburg 079
+    # 1440 → 542 keyframes, loops 0.0334–0.0399 → 0.0326–0.0337 m, consecutive 0.0037–0.0038 →
+    # 0.0039 m, 0.176–0.178 → 0.175–0.179°; ACES (seeds default, 1–8) 439 → 320, loops
+    # 0.029–0.043 → 0.025–0.032 m, consecutive 0.0166–0.0184 → 0.0163–0.0178 m, 0.27–0.29° either
+    # way; CPU −25–40 % on both (0.6 m: Freiburg 724 keyframes, ACES consecutive 0.0179 m).
+    keyframe_distance_m=1.0,
+    keyframe_angle_rad=0.5,
     # Their wheel odometry's heading is good to a milliradian over a scan's few centimetres; the
     # rover's 5 mrad floor (40-count encoders) would throw that away (Freiburg 079 consecutive
     # 0.37° → 0.30°). A 2 mm translation floor as well broke ACES's loops (0.03 → 0.92 m), so that
