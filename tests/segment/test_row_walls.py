@@ -6,15 +6,17 @@ import numpy as np
 
 from roverscan.cloud.build import Cloud, PointSource
 from roverscan.measure.dimensions import measure_space
-from roverscan.segment.planes import segment_planes
+from roverscan.segment.planes import PlaneKind, SegmentationParams, segment_planes
 
 LENGTH, WIDTH, HEIGHT, SCANNER_Z = 12.0, 2.4, 3.0, 0.245
 
 
-def corridor_cloud(end_sigma_m: float, seed: int = 0) -> Cloud:
+def corridor_cloud(end_sigma_m: float, seed: int = 0, far_end_face_sigma_m: float | None = None) -> Cloud:
     """A corridor x ∈ [0, 12], y ∈ [0, 2.4]: floor, ceiling and side walls swept by the vertical
     lidar (σ 1 cm), the horizontal lidar's row on the side walls, and on the end walls the row
-    alone (points 2 cm apart, noise ``end_sigma_m`` across the wall)."""
+    alone (points 2 cm apart, noise ``end_sigma_m`` across the wall). With
+    ``far_end_face_sigma_m`` the end wall at x = 12 is also seen by the vertical lidar from far
+    (that noise across it), as when the rover turned several metres away."""
     rng = np.random.default_rng(seed)
     parts, sources, sigmas = [], [], []
 
@@ -44,6 +46,11 @@ def corridor_cloud(end_sigma_m: float, seed: int = 0) -> Cloud:
             PointSource.HORIZONTAL,
             end_sigma_m,
         )
+    if far_end_face_sigma_m is not None:
+        m = 4000
+        y, z = rng.uniform(0.0, WIDTH, m), rng.uniform(0.0, HEIGHT, m)
+        across = LENGTH + rng.normal(0.0, far_end_face_sigma_m, m)
+        add(np.column_stack([across, y, z]), PointSource.VERTICAL, far_end_face_sigma_m)
     points = np.concatenate(parts)
     return Cloud(
         points,
@@ -74,6 +81,30 @@ def test_end_walls_measured_from_near_become_row_walls_that_bound_the_length() -
     assert width is not None and abs(width - WIDTH) < 0.002
 
 
+def test_a_row_inside_a_far_face_of_the_same_wall_is_a_row_wall_of_its_own() -> None:
+    # The end wall at x = 12 seen by the vertical lidar from far (σ 6 cm): RANSAC's plane of it
+    # takes the row measured from near into its band. The row still becomes a row wall, and the
+    # length is measured on it; the far face stays a wall plane without the row's points.
+    cloud = corridor_cloud(end_sigma_m=0.0005, far_end_face_sigma_m=0.06)
+    segmentation = segment_planes(cloud)
+    rows = [p for p in segmentation.planes if p.horizontal_row]
+    assert sorted(round(float(p.offset_m), 3) for p in rows) == [0.0, 12.0]
+    far = [
+        p for p in segmentation.of_kind(PlaneKind.WALL) if not p.horizontal_row and abs(p.normal[0]) > 0.99
+    ]
+    assert far and all(p.rms_m > 0.03 for p in far)
+    horizontal = cloud.source == PointSource.HORIZONTAL
+    assert not any(horizontal[p.inliers].any() for p in far)
+    dims = measure_space(segmentation, path_xy=PATH)
+    length = dims.value("length")
+    assert length is not None and abs(length - LENGTH) < 0.002
+    # Rows searched only among the returns no plane took: the far face holds the row, and the
+    # length is not measured.
+    only_untaken = segment_planes(cloud, SegmentationParams(row_in_far_face_sigma_m=np.inf))
+    assert [round(float(p.offset_m), 3) for p in only_untaken.planes if p.horizontal_row] == [0.0]
+    assert measure_space(only_untaken, path_xy=PATH).value("length") is None
+
+
 def test_rows_seen_only_from_far_are_no_walls_and_the_length_stays_unmeasured() -> None:
     # σ 5 cm: the end walls were seen from 5 m only; a scatter, not a wall the rover drove up to.
     segmentation = segment_planes(corridor_cloud(end_sigma_m=0.05))
@@ -88,3 +119,42 @@ def test_without_range_sigmas_no_row_walls_are_fitted() -> None:
     cloud.range_sigma_m = None
     segmentation = segment_planes(cloud)
     assert not any(p.horizontal_row for p in segmentation.planes)
+
+
+def test_rows_taken_by_a_plane_at_the_scanner_s_height_are_row_walls() -> None:
+    # A low shelf at the scanner's height, swept by the vertical lidar, seeds a horizontal plane
+    # that every horizontal-lidar return at that height lies in: it takes the end walls' rows
+    # (here two passes of each) and is made mostly of them. Rows are searched among its returns.
+    base = corridor_cloud(end_sigma_m=0.0005)
+    rng = np.random.default_rng(1)
+    n = 250
+    shelf = np.column_stack([rng.uniform(4.0, 6.0, n), rng.uniform(0.3, 0.9, n), np.full(n, SCANNER_Z)])
+    row_y = np.arange(0.06, WIDTH - 0.05, 0.02)
+    second = np.vstack(
+        [
+            np.column_stack([np.full_like(row_y, end), row_y, np.full_like(row_y, SCANNER_Z)])
+            for end in (0.0, LENGTH)
+        ]
+    )
+    points = np.vstack([base.points, shelf, second])
+    source = np.concatenate(
+        [
+            base.source,
+            np.full(n, PointSource.VERTICAL, np.uint8),
+            np.full(len(second), PointSource.HORIZONTAL, np.uint8),
+        ]
+    )
+    assert base.range_sigma_m is not None
+    sigma = np.concatenate([base.range_sigma_m, np.full(n, 0.002), np.full(len(second), 0.0005)])
+    cloud = Cloud(points, source, np.ones(len(points), np.int64), 0.02, len(points), None, sigma)
+    segmentation = segment_planes(cloud)
+    scan_height = [
+        p
+        for p in segmentation.of_kind(PlaneKind.OTHER)
+        if abs(p.normal[2]) > 0.99 and abs(p.offset_m - SCANNER_Z) < 0.01
+    ]
+    assert len(scan_height) == 1 and len(scan_height[0].inliers) == n  # the shelf's points alone are left
+    rows = [p for p in segmentation.planes if p.horizontal_row]
+    assert sorted(round(float(p.offset_m), 3) for p in rows) == [0.0, 12.0]
+    length = measure_space(segmentation, path_xy=PATH).value("length")
+    assert length is not None and abs(length - LENGTH) < 0.002

@@ -6,7 +6,13 @@ from __future__ import annotations
 import numpy as np
 
 from roverscan.cloud.build import Cloud, PointSource
-from roverscan.segment.planes import PlaneKind, SegmentationParams, segment_planes
+from roverscan.segment.planes import (
+    PlaneKind,
+    SegmentationParams,
+    _Fragment,
+    _merge_same_surface,
+    segment_planes,
+)
 
 
 def far_face(rng: np.random.Generator, n: int, sigma: float, x0: float, towards: float) -> tuple:
@@ -49,3 +55,34 @@ def test_the_two_faces_of_a_partition_seen_from_both_sides_stay_two_planes() -> 
     big = sorted(float(w.centroid[0]) for w in walls if len(w.inliers) > 5_000)
     assert len(big) == 2
     assert abs(big[0]) < 0.02 and abs(big[1] - 0.15) < 0.02
+
+
+def test_a_tilted_strip_of_the_far_face_18_cm_off_is_merged_by_heading() -> None:
+    # A face seen from 7 m (σ 7 cm) and a slice of its tail 0.17 m off, most of it the horizontal
+    # lidar's returns at one height: RANSAC leaves such a strip tilted at random (here 5°). Walls
+    # are fitted plumb in the end, so the headings decide; the gap is within the 0.2 m cap.
+    rng = np.random.default_rng(3)
+    face, face_view = far_face(rng, 20_000, 0.07, 0.0, -1.0)
+    n = 1_000
+    strip = np.column_stack(
+        [0.17 + rng.normal(0.0, 0.02, n), rng.uniform(0.0, 6.0, n), 0.245 + rng.normal(0.0, 0.002, n)]
+    )
+    points = np.vstack([face, strip])
+    view = np.vstack([face_view, np.tile([-1.0, 0.0, 0.0], (n, 1))])
+    tilted = np.array([np.cos(np.radians(5.0)), 0.0, np.sin(np.radians(5.0))])
+
+    def fragments() -> list[_Fragment]:
+        a, b = np.arange(len(face)), np.arange(len(face), len(points))
+        return [
+            _Fragment(np.array([1.0, 0.0, 0.0]), float(points[a, 0].mean()), a, a),
+            _Fragment(tilted, float(points[b].mean(axis=0) @ tilted), b, b),
+        ]
+
+    def merged(params: SegmentationParams) -> int:
+        frags, kinds = fragments(), [PlaneKind.WALL, PlaneKind.WALL]
+        _merge_same_surface(points, view, frags, kinds, params)
+        return len(frags)
+
+    assert merged(SegmentationParams()) == 1
+    assert merged(SegmentationParams(same_surface_max_m=0.15)) == 2  # the gap beyond the cap
+    assert merged(SegmentationParams(plumb_walls=False)) == 2  # 5° apart as fitted

@@ -17,9 +17,9 @@ The steps (the seed segments with RANSAC in MATLAB; this is its reproducible for
    the vertical prior removes the tilt a plane fitted to a few vertical scan lines can pick up.
 5. Rows: a wall the vertical lidar never swept (an end wall the rover drove at head on and
    stopped in front of) is one row of horizontal-lidar returns at the scanner's height. The
-   returns no plane took and that were measured from near (datasheet σ, ``Cloud.range_sigma_m``)
-   are searched for straight rows by 2D RANSAC; each row of at least a metre becomes a plumb
-   wall plane (``Plane.horizontal_row``).
+   returns measured from near (datasheet σ, ``Cloud.range_sigma_m``) that no plane took, or that
+   a far face or the plane at the scanner's height took, are searched for straight rows by 2D
+   RANSAC; each row of at least a metre becomes a plumb wall plane (``Plane.horizontal_row``).
 
 A plane is stored as a unit normal n and an offset d with n · p = d for points p on it; floor and
 ceiling normals point up (+z).
@@ -100,6 +100,9 @@ class SegmentationParams:
     min_row_share: float = 0.6
     row_scatter_m: float = 0.1
     max_row_failures: int = 8
+    # Rows are also searched among the near returns of far faces: vertical planes whose members
+    # spread by this much or more across them (robust σ); a row found there leaves the far face.
+    row_in_far_face_sigma_m: float = 0.01
     # A wall's final fit keeps only the points whose distance from it is within this many of their
     # own datasheet range σ (``Cloud.range_sigma_m``), that σ taken no smaller than
     # consistency_floor_m: a far face's plane can hold precise returns of something else inside
@@ -113,7 +116,8 @@ class SegmentationParams:
     merge_same_surface: bool = True
     same_surface_k: float = 3.0
     same_surface_min_sigma_m: float = 0.01
-    same_surface_max_m: float = 0.15
+    # Slices of a face seen from 6–8 m (σ 6–8 cm) lie up to 0.18 m apart (new building, seed 7).
+    same_surface_max_m: float = 0.2
     consistency_k: float = 3.0
     consistency_floor_m: float = 0.01
     seed: int = 0
@@ -609,6 +613,12 @@ def _refit_unambiguous(
                 )
 
 
+def _plumb(normal: FloatArray) -> FloatArray:
+    """The horizontal unit normal of a wall's plumb plane (the normal's z dropped)."""
+    horizontal = np.array([normal[0], normal[1], 0.0])
+    return horizontal / np.linalg.norm(horizontal)
+
+
 def _robust_sigma(points: FloatArray, f: _Fragment) -> float:
     """The spread of the plane's members across it (1.4826 × median absolute deviation, m)."""
     distance = points[f.members] @ f.normal - f.offset
@@ -634,13 +644,16 @@ def _merge_same_surface(
     faces of a partition are seen from opposite sides and never merged).
     """
     cos_limit = np.cos(np.radians(params.merge_angle_deg))
-    stats: dict[int, tuple[float, float]] = {}  # id(fragment) -> (robust σ, share seen from the front)
+    # id(fragment) -> (the fragment, σ across, share seen from the front); the fragment is held so
+    # that its id is not reused by a merged fragment made after it was dropped.
+    stats: dict[int, tuple[_Fragment, float, float]] = {}
 
     def stat(f: _Fragment) -> tuple[float, float]:
         if id(f) not in stats:
             front = float(np.mean(view[f.members] @ f.normal > 0.0)) if view is not None else 1.0
-            stats[id(f)] = (_robust_sigma(points, f), front)
-        return stats[id(f)]
+            stats[id(f)] = (f, _robust_sigma(points, f), front)
+        _, sigma, front = stats[id(f)]
+        return sigma, front
 
     merged = True
     while merged:
@@ -649,8 +662,10 @@ def _merge_same_surface(
         for ai, i in enumerate(walls):
             for j in walls[ai + 1 :]:
                 a, b = fragments[i], fragments[j]
-                cos = float(a.normal @ b.normal)
-                if cos < cos_limit:
+                # Walls are fitted plumb in the end: a strip of mostly horizontal-lidar returns
+                # (one height) is tilted at random until then, so only the headings are compared.
+                na, nb = (_plumb(a.normal), _plumb(b.normal)) if params.plumb_walls else (a.normal, b.normal)
+                if float(na @ nb) < cos_limit:
                     continue
                 (sigma_a, front_a), (sigma_b, front_b) = stat(a), stat(b)
                 if min(sigma_a, sigma_b) < params.same_surface_min_sigma_m:
@@ -658,11 +673,11 @@ def _merge_same_surface(
                 if (front_a - 0.5) * (front_b - 0.5) <= 0.0:
                     continue  # seen from opposite sides: the two faces of one wall
                 ca, cb = points[a.fit].mean(axis=0), points[b.fit].mean(axis=0)
-                gap = max(abs(float(cb @ a.normal) - a.offset), abs(float(ca @ b.normal) - b.offset))
+                gap = max(abs(float((cb - ca) @ na)), abs(float((ca - cb) @ nb)))
                 limit = params.same_surface_k * float(np.hypot(sigma_a, sigma_b))
                 if gap > min(limit, params.same_surface_max_m):
                     continue
-                u = np.cross(UP, a.normal)
+                u = np.cross(UP, na)
                 u /= np.linalg.norm(u)
                 ua, ub = points[a.members] @ u, points[b.members] @ u
                 if min(ua.max(), ub.max()) - max(ua.min(), ub.min()) <= 0.0:
@@ -767,12 +782,34 @@ def segment_planes(
         may_hypothesise = np.asarray(source) != PointSource.HORIZONTAL
     fragments = _merge_coplanar(p, _extract(p, params, progress, may_hypothesise), params)
     if source is not None and range_sigma is not None and params.row_walls:
+        # Open to rows: the returns no plane took, and those taken by a plane that is not their
+        # surface as measured: a far face (a vertical plane whose members spread by
+        # ``row_in_far_face_sigma_m`` or more), in whose band (up to 12 cm) the row of an end
+        # wall measured from 1 m can lie when the rest of that outer wall was seen from 5–8 m
+        # through a door; and the scanner's own height (a horizontal plane made mostly of
+        # horizontal-lidar returns, which all lie in it), which a hypothesis drawn from
+        # vertical-lidar returns at that height can grow into.
+        horizontal = np.asarray(source) == PointSource.HORIZONTAL
         taken = np.zeros(len(p), dtype=bool)
+        sin_v = np.sin(np.radians(params.vertical_tolerance_deg))
+        cos_h = np.cos(np.radians(params.horizontal_tolerance_deg))
         for f in fragments:
-            taken[f.members] = True
+            nz = abs(float(f.normal[2]))
+            far_face = nz <= sin_v and _robust_sigma(p, f) >= params.row_in_far_face_sigma_m
+            scan_height = nz >= cos_h and float(np.mean(horizontal[f.members])) >= 0.5
+            if not (far_face or scan_height):
+                taken[f.members] = True
         near = range_sigma <= params.max_row_sigma_m
-        left = np.flatnonzero(~taken & near & (np.asarray(source) == PointSource.HORIZONTAL))
-        fragments += _row_walls(p, left, params, np.random.default_rng(params.seed + 1))
+        left = np.flatnonzero(~taken & near & horizontal)
+        rows = _row_walls(p, left, params, np.random.default_rng(params.seed + 1))
+        in_row = np.zeros(len(p), dtype=bool)
+        for row in rows:
+            in_row[row.members] = True
+        for f in fragments:
+            f.members = f.members[~in_row[f.members]]
+            f.fit = f.fit[~in_row[f.fit]]
+        # A plane left with too few points to fit (all its fit was rows) is dropped.
+        fragments = [f for f in fragments if len(f.fit) >= 3] + rows
     for f in fragments:
         f.normal = _orient(f.normal)
         f.offset = float(p[f.fit].mean(axis=0) @ f.normal)
