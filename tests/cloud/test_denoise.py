@@ -69,3 +69,30 @@ def test_points_on_no_plane_and_planes_not_chosen_are_left_as_they_are() -> None
     )
     np.testing.assert_array_equal(none.points, points)
     assert none.moved == 0
+
+
+def test_the_window_grows_on_a_sparse_far_face_only() -> None:
+    rng = np.random.default_rng(6)
+    # Seen from 6 m: σ 6 cm, about a dozen points in a 0.25 m window, whose mean is ±2 cm off.
+    far = wall(rng, 2_500, 0.06)
+    # Seen from near: σ 0.5 mm, a 3 cm bump 0.4 m wide, which no window may flatten.
+    y, z = rng.uniform(0.0, 4.0, 20_000), rng.uniform(0.0, 3.0, 20_000)
+    bump = (y > 1.8) & (y < 2.2)
+    near = np.column_stack([10.0 + rng.normal(0.0, 0.0005, len(y)) + 0.03 * bump, y, z])
+    points = np.vstack([far, near])
+    labels = np.repeat(np.array([0, 1], dtype=np.int64), [len(far), len(near)])
+    sigma = np.concatenate([np.full(len(far), 0.06), np.full(len(near), 0.0005)])
+    normals, offsets = np.array([[1.0, 0.0, 0.0], [1.0, 0.0, 0.0]]), np.array([0.0, 10.0])
+
+    def spread_of_far(params: DenoiseParams) -> float:
+        # Robust: the 0.3 % of the far points beyond 3 σ are not moved (consistency rule).
+        x = denoise_surfaces(points, labels, normals, offsets, sigma, params).points[: len(far), 0]
+        return 1.4826 * float(np.median(np.abs(x)))
+
+    fixed, grown = spread_of_far(DenoiseParams(max_window_m=0.25)), spread_of_far(DenoiseParams())
+    assert fixed > 0.012
+    assert grown < 0.5 * fixed
+    x = denoise_surfaces(points, labels, normals, offsets, sigma).points[len(far) :, 0] - 10.0
+    inner = (y > 1.9) & (y < 2.1)
+    assert abs(float(np.median(x[inner])) - 0.03) < 0.001  # the bump stays where it is
+    assert abs(float(np.median(x[(y < 1.6) | (y > 2.4)]))) < 0.001

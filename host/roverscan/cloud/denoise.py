@@ -4,7 +4,10 @@ An RPLidar's range noise is about 1 % of the range: a wall seen from 5 m is a la
 ±5 cm thick. Each point on a plane of the segmentation is moved, along that plane's normal only,
 to the weighted mean offset of the plane's points around it: those within ``window_m`` along
 the surface (a square window on a grid of ``cell_m`` in the plane's own axes), each weighted by
-the inverse variance of its datasheet range σ (``Cloud.range_sigma_m``). This is the local
+the inverse variance of its datasheet range σ (``Cloud.range_sigma_m``). Where that mean is not
+yet known to ``target_sigma_m`` (its standard error 1/√Σw: a face seen from 6–8 m holds about a
+dozen points in 0.25 m), the window grows to 0.55 m and then 1.15 m (``max_window_m``), so how
+far the filter averages follows how noisy and how sparse the surface is. This is the local
 average of measurements of one surface, not a snap onto the fitted plane: the plane only tells
 which points belong to one surface and which way "across" is; a point keeps its position along
 the surface, and a bend, bow or step of the surface wider than the window stays in the cloud.
@@ -32,7 +35,12 @@ FloatArray = NDArray[np.float64]
 class DenoiseParams:
     """Window and weights of the surface filter."""
 
-    window_m: float = 0.25  # side of the square window along the surface
+    window_m: float = 0.25  # side of the square window along the surface ...
+    # ... about doubled (0.55 m, 1.15 m), up to max_window_m, where the weighted mean within it is
+    # not yet known to target_sigma_m (its standard error 1/√Σw): a face seen from 6–8 m
+    # (σ 6–8 cm) holds a dozen points in 0.25 m, whose mean is still ±2 cm off.
+    max_window_m: float = 1.2
+    target_sigma_m: float = 0.003
     cell_m: float = 0.05  # grid in the plane on which the window's sums are taken
     min_sigma_m: float = 0.001  # a point's σ is taken no smaller than this in its weight
     consistency_k: float = 3.0
@@ -104,12 +112,23 @@ def denoise_surfaces(
         flat = ij[:, 0] * shape[1] + ij[:, 1]
         w = 1.0 / s**2
         cells = shape[0] * shape[1]
-        sum_w = np.bincount(flat, weights=w, minlength=cells).reshape(shape)
-        sum_wd = np.bincount(flat, weights=w * d, minlength=cells).reshape(shape)
-        # Box sums over the window (the mean filter times the window's cell count, which cancels).
-        sum_w = ndimage.uniform_filter(sum_w, size=size, mode="constant")
-        sum_wd = ndimage.uniform_filter(sum_wd, size=size, mode="constant")
-        mean = sum_wd.ravel()[flat] / sum_w.ravel()[flat]
+        cell_w = np.bincount(flat, weights=w, minlength=cells).reshape(shape)
+        cell_wd = np.bincount(flat, weights=w * d, minlength=cells).reshape(shape)
+        mean = np.zeros(len(idx))
+        open_ = np.ones(len(idx), dtype=bool)  # points whose window is still growing
+        side = size
+        while True:
+            # Box sums over the window: the mean filter times the window's cell count.
+            sum_w = ndimage.uniform_filter(cell_w, size=side, mode="constant").ravel()[flat[open_]] * side**2
+            sum_wd = (
+                ndimage.uniform_filter(cell_wd, size=side, mode="constant").ravel()[flat[open_]] * side**2
+            )
+            mean[open_] = sum_wd / sum_w
+            known = sum_w >= 1.0 / p.target_sigma_m**2
+            open_[np.flatnonzero(open_)[known]] = False
+            side = 2 * side + 1  # an odd count of cells keeps the window centred on its cell
+            if not open_.any() or side * p.cell_m > p.max_window_m + 1e-9:
+                break
         move = mean - d
         out[idx] += move[:, None] * n[None, :]
         moves.append(move)
