@@ -69,8 +69,7 @@ def main() -> None:
         f"{graph.loop_searches} searches, {graph.optimizations} optimisations; "
         f"ATE {100 * ate:.1f} cm (front end alone {100 * ate_front:.1f} cm)"
     )
-    robust = np.array(graph.graph._edge_robust)
-    information = np.array(graph.graph._edge_information)
+    _, _, _, information, robust = graph.graph._edge_arrays()
     rows = []  # kind, i, j, error, chi2
     motion_information = information[~robust]
     for k, z in enumerate(graph.motions):

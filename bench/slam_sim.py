@@ -7,7 +7,19 @@ also split into its along-track and cross-track parts (rms of the aligned positi
 across the true heading): along-track error is position lost along a corridor's axis (wheel slip
 where nothing faces the travel), cross-track error is mostly heading error carried forward.
 
-    .venv/bin/python bench/slam_sim.py [--worlds corridor,academic-block] [--seeds 1,2,3]
+``--slip-bound`` also prints, per run, what the wheel slip alone costs where the scans see nothing
+that faces the travel (from the truth; no SLAM involved): every scan whose returns include none on
+a surface facing the odometry's direction (``pipeline.facing_returns``) is "blind", and there the
+position along the travel is taken as the odometry's step times one constant scale; everywhere
+else it is exact, and across the travel it is exact throughout. With the scale of the steps the
+online calibration can use (≥ ``scale_calibration_min_returns`` facing returns on the scan and the
+one before, true / odometry length over them), the bound is what a calibrated dead reckoning
+through the blind scans costs at best; with the blind scans' own true / odometry length, only the
+slip's wander within and between the blind stretches is left (the simulator's slip wanders by 1 %
+with a 3 s correlation time, sim/motion.py). Positions once lost along the travel are not found
+again: what lies ahead is new map, and no loop closes along the corridors.
+
+    .venv/bin/python bench/slam_sim.py [--worlds corridor,academic-block] [--seeds 1,2,3] [--slip-bound]
 """
 
 from __future__ import annotations
@@ -27,6 +39,9 @@ from roverscan.sim.camera import CameraSettings
 from roverscan.sim.scenario import simulate_survey
 from roverscan.sim.world import load_world
 from roverscan.slam import SlamConfig, run_slam
+from roverscan.slam.deskew import mount_pose_array
+from roverscan.slam.pipeline import facing_returns, odometry_track, scan_to_base
+from roverscan.slam.se2 import relative
 
 WORLDS = ("corridor", "featureless-corridor", "academic-block", "new-building")
 CACHE = Path(tempfile.gettempdir()) / "roverscan-slam-sim"
@@ -61,11 +76,60 @@ def along_cross_track_rms(stamps: np.ndarray, poses: np.ndarray, path: TruePath)
     return float(np.sqrt(np.mean(along**2))), float(np.sqrt(np.mean(cross**2)))
 
 
+def slip_bound(streams: RoverStreams, path: TruePath, config: SlamConfig) -> tuple[float, float, float]:
+    """(share of blind scans, bound ATE (m) with the calibrating steps' scale, bound ATE (m) with
+    the blind scans' own scale): see the module's docstring."""
+    mount = default_team(1)[0].horizontal_lidar.mount
+    mount_pose = mount_pose_array(mount.x_m, mount.y_m, mount.yaw)
+    all_stamps = np.array([s.stamp for s in streams.horizontal_scans])
+    inside = np.flatnonzero((all_stamps >= path.t[0]) & (all_stamps <= path.t[-1]))
+    stamps = all_stamps[inside]
+    truth = true_poses_at(path, stamps)
+    track = odometry_track(streams.odometry)
+    if track is None:
+        raise SystemExit("the simulated survey recorded no odometry")
+    odometry = track.at(stamps)
+    count = len(stamps)
+    facing = np.zeros(count, dtype=np.intp)
+    odometry_length = np.zeros(count)  # of the step into each scan
+    true_length = np.zeros(count)  # the true step's part along the odometry's direction
+    for j in range(1, count):
+        step = relative(odometry[j - 1], odometry[j])
+        length = float(np.hypot(step[0], step[1]))
+        if length < 1e-3:
+            continue
+        direction = step[:2] / length
+        true_step = relative(truth[j - 1], truth[j])
+        odometry_length[j] = length
+        true_length[j] = float(true_step[0] * direction[0] + true_step[1] * direction[1])
+        scan = streams.horizontal_scans[inside[j]]
+        points = scan_to_base(scan, mount_pose, config.min_range_m, min(config.max_range_m, scan.range_max))
+        facing[j] = facing_returns(points.points, direction)
+    blind = (facing == 0) & (odometry_length > 0)
+    seen = facing >= config.scale_calibration_min_returns
+    calibrating = seen & np.concatenate([[False], seen[:-1]])
+
+    def bound(scale: float) -> float:
+        shift = np.cumsum(np.where(blind, scale * odometry_length - true_length, 0.0))
+        estimate = truth.copy()
+        estimate[:, 0] += shift * np.cos(truth[:, 2])
+        estimate[:, 1] += shift * np.sin(truth[:, 2])
+        return absolute_trajectory_error(stamps, estimate, path).ate_rmse_m
+
+    def ratio(steps: np.ndarray) -> float:
+        return float(true_length[steps].sum() / odometry_length[steps].sum()) if np.any(steps) else 1.0
+
+    return float(np.mean(blind)), bound(ratio(calibrating)), bound(ratio(blind))
+
+
 def main() -> None:
     """Run every world and seed and print one line each."""
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--worlds", default=",".join(WORLDS))
     parser.add_argument("--seeds", default="1,2,3")
+    parser.add_argument(
+        "--slip-bound", action="store_true", help="also print the slip's cost in blind scans (truth)"
+    )
     args = parser.parse_args()
     rover = default_team(1)[0]
     print(
@@ -91,6 +155,12 @@ def main() -> None:
                 f"{100 * ate_odo:>8.1f}cm{len(result.loop_closures):>7}{rate:>9.0f}"
                 f"{100 * along:>6.1f}cm{100 * cross:>6.1f}cm"
             )
+            if args.slip_bound:
+                blind, calibrated, own = slip_bound(streams, path, SlamConfig())
+                print(
+                    f"{'':<27}slip bound: {100 * blind:.0f} % of scans blind; ATE {100 * calibrated:.1f} cm "
+                    f"with the calibrating steps' scale, {100 * own:.1f} cm with their own"
+                )
 
 
 if __name__ == "__main__":
