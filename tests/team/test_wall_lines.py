@@ -12,6 +12,7 @@ from roverscan.slam.posegraph import PoseGraph
 from roverscan.slam.se2 import inverse, relative, transform_points
 from roverscan.team.wall_lines import (
     LINE_MIN_LENGTH_M,
+    SIGHTING_STRIDE,
     KeyframeView,
     find_wall_lines,
     line_sightings,
@@ -115,11 +116,14 @@ def test_line_edges_bend_a_drifted_route_back_onto_its_wall() -> None:
     assert len(lines) == 1
     line_node = graph.add_node(lines[0].pose)
     sightings = line_sightings(lines, views, graph.poses, SPEC.range_sigma)
-    assert len(sightings) == n
+    assert len(sightings) == len(range(0, n, SIGHTING_STRIDE))  # every keyframe tried sees it
     for s in sightings:
         graph.add_edge(line_node, s.node, s.z, s.information, robust=True)
     before = np.abs(slam[:, 1]).max()
-    corrected = graph.optimize()[:n]
+    optimised = graph.optimize()
+    # Seen from the wall as the graph has it, every pose is 1.2 m from it and parallel to it (the
+    # wall's own direction in the survey frame is free up to the first pose's view of it).
+    in_line = relative(optimised[line_node], optimised[:n])
     assert before > 0.03
-    assert np.abs(corrected[:, 1]).max() < 0.005
-    assert np.abs(corrected[:, 2]).max() < math.radians(0.05)  # the drift was up to 0.2°
+    assert np.abs(in_line[:, 1] + 1.2).max() < 0.003
+    assert np.abs(in_line[:, 2]).max() < math.radians(0.05)  # the drift was up to 0.2°

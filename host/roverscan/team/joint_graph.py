@@ -259,11 +259,23 @@ def _motion_information(
 
     ``heading_doubt_rad`` is added in quadrature to the heading σ, not scaled down: the SLAM turned
     while the odometry says the rover stood still (``_standstill_turns``)."""
-    distance = float(np.hypot(z[0], z[1]))
-    turn = abs(float(z[2]))
+    return _motion_informations(
+        np.asarray(z, dtype=np.float64)[None, :],
+        config,
+        np.array([degenerate]),
+        np.array([heading_doubt_rad]),
+    )[0]
+
+
+def _motion_informations(
+    z: FloatArray, config: SlamConfig, degenerate: NDArray[np.bool_], heading_doubt_rad: FloatArray
+) -> FloatArray:
+    """``_motion_information`` of every step ``z`` (K, 3) at once → (K, 3, 3)."""
+    distance = np.hypot(z[:, 0], z[:, 1])
+    turn = np.abs(z[:, 2])
     step_m, step_rad = config.keyframe_distance_m, config.keyframe_angle_rad
     share_m, share_rad = distance / step_m, turn / step_rad
-    share = max(share_m, share_rad, 1e-3)
+    share = np.maximum(np.maximum(share_m, share_rad), 1e-3)
     variance_t = share_m * (config.keyframe_sigma_translation_per_m * step_m) ** 2 + share * (
         config.keyframe_sigma_translation_min_m**2
     )
@@ -273,13 +285,17 @@ def _motion_information(
         + share * config.keyframe_sigma_rotation_min_rad**2
     )
     scale = TRAJECTORY_SIGMA_SCALE**2
-    information = np.diag([1.0 / variance_t, 1.0 / variance_t, 1.0 / variance_r]) / scale
-    information[2, 2] = 1.0 / (variance_r * scale + heading_doubt_rad**2)
-    if degenerate and distance > 1e-6:
+    information = np.zeros((len(z), 3, 3))
+    information[:, 0, 0] = information[:, 1, 1] = 1.0 / (variance_t * scale)
+    information[:, 2, 2] = 1.0 / (variance_r * scale + np.asarray(heading_doubt_rad) ** 2)
+    free = np.asarray(degenerate, dtype=bool) & (distance > 1e-6)
+    if free.any():
         # The pose graph's error is written in the frame rotated by z's heading (posegraph module).
-        c, s = math.cos(z[2]), math.sin(z[2])
-        along = np.array([[c, s], [-s, c]]) @ (z[:2] / distance)
-        information[:2, :2] -= (1.0 - scale) / (variance_t * scale) * np.outer(along, along)
+        c, s = np.cos(z[free, 2]), np.sin(z[free, 2])
+        ux, uy = z[free, 0] / distance[free], z[free, 1] / distance[free]
+        along = np.column_stack([c * ux + s * uy, -s * ux + c * uy])
+        weight = (1.0 - scale) / (variance_t[free] * scale)
+        information[free, :2, :2] -= weight[:, None, None] * along[:, :, None] * along[:, None, :]
     return information
 
 
@@ -409,10 +425,10 @@ def optimise_team(
         nodes = np.array([graph.add_node(p) for p in initial], dtype=np.intp)
         degenerate = _degenerate_steps(rover, node_stamps)
         doubt = _standstill_turns(rover, node_stamps, local)
+        steps = relative(local[:-1], local[1:])
+        infos = _motion_informations(steps, config, degenerate, doubt)
         for k in range(len(nodes) - 1):
-            z = relative(local[k], local[k + 1])
-            info = _motion_information(z, config, bool(degenerate[k]), float(doubt[k]))
-            graph.add_edge(int(nodes[k]), int(nodes[k + 1]), z, info)
+            graph.add_edge(int(nodes[k]), int(nodes[k + 1]), steps[k], infos[k])
             kinds.append("trajectory")
         key_nodes = nodes[np.clip(np.searchsorted(node_stamps, key_stamps - NODE_MERGE_S), 0, len(nodes) - 1)]
         chains[rover.rover_id] = RoverChain(rover.rover_id, node_stamps, nodes, initial, keyframes, key_nodes)

@@ -13,12 +13,12 @@ wall seen by a rover along its route (and by the other rover along its own) is o
    within ``LINE_BAND_M``, its cells split where ``LINE_MAX_GAP_M`` of the line is empty (doors
    are narrower), and every run at least ``LINE_MIN_LENGTH_M`` long kept; its cells leave the vote
    and the next peak is taken.
-2. **Sightings of a line** (``line_edges``): a keyframe's returns within ``SEGMENT_BAND_M`` of a
-   line (and along its run) are fitted with a line in base_link, each return weighted by the
-   datasheet range σ; the fit gives where the wall lies across it and which way it runs as seen
-   from the keyframe, with their covariance (floors ``SEGMENT_SIGMA_FLOOR_M`` and
-   ``SEGMENT_ANGLE_FLOOR_RAD``: walls are not perfectly flat and neighbouring keyframes share a
-   de-skew and a mount).
+2. **Sightings of a line** (``line_sightings``, every ``SIGHTING_STRIDE``-th keyframe): its
+   returns within ``SEGMENT_BAND_M`` of a line (and along its run) are fitted with a line in
+   base_link, each return weighted by the datasheet range σ; the fit gives where the wall lies
+   across it and which way it runs as seen from the keyframe, with their covariance (floors
+   ``SEGMENT_SIGMA_FLOOR_M`` and ``SEGMENT_ANGLE_FLOOR_RAD``: walls are not perfectly flat and
+   neighbouring keyframes share a de-skew and a mount).
 3. In the graph a line is a node (its pose: a point on the line, heading along it); a sighting is
    an edge from the line's node to the keyframe's node that says how far from the line the
    keyframe is and at what angle to it — nothing along it (a tiny information keeps the line's
@@ -55,8 +55,14 @@ MAX_LINES = 40
 # A keyframe's returns this close (m) to a line are its sighting of the line.
 SEGMENT_BAND_M = 0.06
 SEGMENT_MIN_POINTS = 10
-# Every this many keyframes of a rover is tried (neighbours 0.3 m apart see nearly the same wall).
-SIGHTING_STRIDE = 1
+# Every this many keyframes of a rover is tried (neighbours 0.3 m apart see nearly the same wall),
+# each sighting with this many times its fit's information: it stands for the ones skipped. Cached
+# maps, seeds 7/1/8 × four scenarios: every keyframe at ×1 1.52 cm aligned meeting error, walls
+# 3.41 cm; every other at ×2 1.53 / 3.40 cm; every other at ×1 1.57 / 3.42 cm (a 3 cm pair lost);
+# every third at ×3 1.63 / 3.50 cm. Every other halves the sightings' and the graph's share of
+# the merge's CPU.
+SIGHTING_STRIDE = 2
+SIGHTING_WEIGHT = 2.0
 SEGMENT_MIN_SPAN_M = 0.5
 # Floors of a sighting's σ across the wall (m) and of its angle (rad).
 SEGMENT_SIGMA_FLOOR_M = 0.005
@@ -196,7 +202,9 @@ def line_sightings(
             )
             if sighting is not None:
                 z, information = sighting
-                out.append(LineSighting(index, view.node, z, information))
+                # A sighting stands for the keyframes skipped next to it (their returns are the
+                # same wall seen from a few decimetres away).
+                out.append(LineSighting(index, view.node, z, information * SIGHTING_WEIGHT))
     return out
 
 
