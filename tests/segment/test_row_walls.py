@@ -158,3 +158,32 @@ def test_rows_taken_by_a_plane_at_the_scanner_s_height_are_row_walls() -> None:
     assert sorted(round(float(p.offset_m), 3) for p in rows) == [0.0, 12.0]
     length = measure_space(segmentation, path_xy=PATH).value("length")
     assert length is not None and abs(length - LENGTH) < 0.002
+
+
+def test_a_room_face_beside_a_door_measured_from_near_is_no_row_wall() -> None:
+    # The room behind the side wall y = 0 (its room face at y = -0.15) has a door at x 5.0-5.9:
+    # from the doorway the horizontal lidar measures the face beside the door from near (a 1.2 m
+    # run each side, σ 0.5 mm) and, farther along the room, the rest of that face from far
+    # (σ 3 cm). Each near run is a piece of that longer face, not a wall of its own; the end
+    # walls, whose lines carry on only past the corners, stay rows.
+    base = corridor_cloud(end_sigma_m=0.0005)
+    rng = np.random.default_rng(2)
+    face_y = -0.15
+    near_x = np.concatenate([np.arange(3.8, 5.0, 0.02), np.arange(5.9, 7.1, 0.02)])
+    far_x = np.concatenate([np.arange(1.0, 3.8, 0.02), np.arange(7.1, 10.0, 0.02)])
+    near = np.column_stack([near_x, np.full_like(near_x, face_y), np.full_like(near_x, SCANNER_Z)])
+    far = np.column_stack([far_x, face_y + rng.normal(0.0, 0.03, len(far_x)), np.full_like(far_x, SCANNER_Z)])
+    assert base.range_sigma_m is not None
+    points = np.vstack([base.points, near, far])
+    source = np.concatenate([base.source, np.full(len(near) + len(far), PointSource.HORIZONTAL, np.uint8)])
+    sigma = np.concatenate([base.range_sigma_m, np.full(len(near), 0.0005), np.full(len(far), 0.03)])
+    cloud = Cloud(points, source, np.ones(len(points), np.int64), 0.02, len(points), None, sigma)
+    segmentation = segment_planes(cloud)
+    rows = [p for p in segmentation.planes if p.horizontal_row]
+    assert sorted(round(float(p.offset_m), 3) for p in rows) == [0.0, 12.0]
+    length = measure_space(segmentation, path_xy=PATH).value("length")
+    assert length is not None and abs(length - LENGTH) < 0.002
+    # Without the continuation rule both pieces of the room face become row walls.
+    pieces = segment_planes(cloud, SegmentationParams(max_row_continuation_m=np.inf))
+    beside_door = [p for p in pieces.planes if p.horizontal_row and abs(p.normal[1]) > 0.99]
+    assert len(beside_door) == 2

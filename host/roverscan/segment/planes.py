@@ -19,7 +19,9 @@ The steps (the seed segments with RANSAC in MATLAB; this is its reproducible for
    stopped in front of) is one row of horizontal-lidar returns at the scanner's height. The
    returns measured from near (datasheet σ, ``Cloud.range_sigma_m``) that no plane took, or that
    a far face or the plane at the scanner's height took, are searched for straight rows by 2D
-   RANSAC; each row of at least a metre becomes a plumb wall plane (``Plane.horizontal_row``).
+   RANSAC; each row of at least a metre becomes a plumb wall plane (``Plane.horizontal_row``),
+   unless its line carries on past one of its ends, not at a corner, in the other horizontal-lidar
+   returns (a room face beside a door, measured from near in the doorway only).
 
 A plane is stored as a unit normal n and an offset d with n · p = d for points p on it; floor and
 ceiling normals point up (+z).
@@ -98,6 +100,11 @@ class SegmentationParams:
     # A row is the surface only when it holds this share of the returns within row_scatter_m of
     # it: a thin strip through the thick scatter of a wall seen from far (σ 1 % of range) is not.
     min_row_share: float = 0.6
+    # A row is a wall's own run only when its line does not carry on past either end of the run
+    # for this long in the other horizontal-lidar returns (gaps below row_gap_m): the room face
+    # beside a door, seen from near in the doorway and from farther along the room, is a piece of
+    # a longer face there, not a wall of its own.
+    max_row_continuation_m: float = 0.5
     row_scatter_m: float = 0.1
     max_row_failures: int = 8
     # Rows are also searched among the near returns of far faces: vertical planes whose members
@@ -380,8 +387,56 @@ def _line_hypotheses(xy: FloatArray, count: int, rng: np.random.Generator) -> tu
     return normals, np.einsum("ij,ij->i", normals, xy[i[ok]])
 
 
+def _row_continuation(
+    u_run: FloatArray, u_context: FloatArray, gap_m: float, closed: tuple[bool, bool] = (False, False)
+) -> float:
+    """How far the returns ``u_context`` (positions along a row's line) carry on past either end
+    of the run ``u_run`` with gaps below ``gap_m``: the longer of the two continuations (m). An
+    end marked ``closed`` (a corner: a wall crosses the line there) carries on nowhere."""
+    start, end = float(u_run.min()), float(u_run.max())
+    longest = 0.0
+    ends = (np.sort(start - u_context[u_context < start]), np.sort(u_context[u_context > end] - end))
+    for beyond, shut in zip(ends, closed, strict=True):
+        if shut or len(beyond) == 0 or beyond[0] >= gap_m:
+            continue
+        breaks = np.flatnonzero(np.diff(beyond) >= gap_m)
+        longest = max(longest, float(beyond[breaks[0]] if len(breaks) else beyond[-1]))
+    return longest
+
+
+def _corner(
+    points: FloatArray,
+    walls: list[_Fragment],
+    end_xy: FloatArray,
+    normal2: FloatArray,
+    params: SegmentationParams,
+) -> bool:
+    """Whether one of ``walls`` (vertical planes) runs across a row's line at its end ``end_xy``:
+    it crosses the line at 45° or more, passes within ``row_gap_m`` of the end, and has points
+    within ``row_gap_m`` of where it crosses."""
+    cos_limit = np.cos(np.radians(45.0))
+    for f in walls:
+        n2 = f.normal[:2]
+        length = float(np.linalg.norm(n2))
+        if length < 0.9 or abs(float(n2 @ normal2)) / length > cos_limit:
+            continue
+        n2 = n2 / length
+        miss = float(end_xy @ n2) - f.offset / length
+        if abs(miss) > params.row_gap_m:
+            continue
+        cross = end_xy - miss * n2
+        if np.any(np.linalg.norm(points[f.members, :2] - cross, axis=1) < params.row_gap_m):
+            return True
+    return False
+
+
 def _row_walls(
-    points: FloatArray, candidates: IndexArray, params: SegmentationParams, rng: np.random.Generator
+    points: FloatArray,
+    candidates: IndexArray,
+    params: SegmentationParams,
+    rng: np.random.Generator,
+    context: IndexArray | None = None,
+    crossing: list[_Fragment] | None = None,
 ) -> list[_Fragment]:
     """Plumb wall planes through rows of horizontal-lidar returns that no plane took.
 
@@ -393,8 +448,14 @@ def _row_walls(
     when it holds ``min_row_share`` of the returns within ``row_scatter_m`` of the line along the
     run: a wall seen from near is a thin row, one seen only from far (σ several centimetres) a
     scatter in which RANSAC also finds thin, dense strips that are no surface. The search ends
-    after ``max_row_failures`` lines in a row without such a run.
+    after ``max_row_failures`` lines in a row without such a run. With ``context`` (the indices
+    of every horizontal-lidar return), a run whose line carries on past one of its ends for
+    ``max_row_continuation_m`` or more in those returns (within ``row_scatter_m`` of the line) is
+    a piece of a longer face measured from near at one place, not a wall's own row; an end where
+    one of the ``crossing`` planes (the walls found before) runs across the line is a corner, and
+    what lies past it (the same outer wall's face in the next room) is not counted.
     """
+    context_xy = points[context, :2] if context is not None else None
     pool = candidates
     fragments: list[_Fragment] = []
     failures = 0
@@ -436,10 +497,24 @@ def _row_walls(
                 (all_u >= u[longest].min()) & (all_u <= u[longest].max())
             )
             share = len(longest) / max(int(np.count_nonzero(scatter)), 1)
+        own = True
+        if context_xy is not None and len(longest):
+            beside = np.abs(context_xy @ normal2 - offset) < max(params.row_scatter_m, band)
+            u_context = context_xy[beside] @ np.array([-normal2[1], normal2[0]])
+            tangent = np.array([-normal2[1], normal2[0]])
+            foot = normal2 * offset
+            run_u = u[longest]
+            closed = (
+                _corner(points, crossing or [], foot + tangent * float(run_u.min()), normal2, params),
+                _corner(points, crossing or [], foot + tangent * float(run_u.max()), normal2, params),
+            )
+            continuation = _row_continuation(run_u, u_context, params.row_gap_m, closed)
+            own = continuation < params.max_row_continuation_m
         if (
             len(longest) >= params.min_row_points
             and run_length >= params.min_row_length_m
             and share >= params.min_row_share
+            and own
         ):
             failures = 0
             members = pool[on_line[longest]]
@@ -801,7 +876,9 @@ def segment_planes(
                 taken[f.members] = True
         near = range_sigma <= params.max_row_sigma_m
         left = np.flatnonzero(~taken & near & horizontal)
-        rows = _row_walls(p, left, params, np.random.default_rng(params.seed + 1))
+        rows = _row_walls(
+            p, left, params, np.random.default_rng(params.seed + 1), np.flatnonzero(horizontal), fragments
+        )
         in_row = np.zeros(len(p), dtype=bool)
         for row in rows:
             in_row[row.members] = True
