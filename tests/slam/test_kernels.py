@@ -9,8 +9,11 @@ from slam_synthetic import room_segments, static_pose, synthetic_scan
 from test_slam_matching import build_map
 
 from roverscan.slam import kernels
-from roverscan.slam.deskew import scan_to_base
-from roverscan.slam.matcher import match_scan
+from roverscan.slam.config import SlamConfig
+from roverscan.slam.deskew import scan_to_base, sensor_position
+from roverscan.slam.matcher import match_scan, translation_constraint
+from roverscan.slam.pipeline import fan_outline, new_map_levels, update_map
+from roverscan.slam.se2 import transform_points
 
 pytestmark = pytest.mark.skipif(not kernels.AVAILABLE, reason="numba is not installed")
 
@@ -36,3 +39,66 @@ def test_compiled_map_update_and_matching_equal_the_numpy_ones(monkeypatch: pyte
     np.testing.assert_allclose(compiled_result.pose, reference.pose, atol=1e-6)
     np.testing.assert_allclose(compiled_result.scan_hessian, reference.scan_hessian, rtol=1e-4, atol=1e-3)
     assert np.hypot(*(compiled_result.pose[:2] - truth[:2])) < 0.02
+
+
+def test_compiled_scan_to_base_equals_the_numpy_one(monkeypatch: pytest.MonkeyPatch) -> None:
+    rng = np.random.default_rng(3)
+    mount = np.array([0.12, -0.03, 0.2])
+    for count in (361, 360, 361):  # the beam directions kept, made again, and for a new count
+        scan = synthetic_scan(room_segments(), static_pose(np.zeros(3)), 0.0, noise=0.003, rng=rng)
+        angles = np.linspace(-np.pi / 2, np.pi / 2, count)
+        ranges = rng.uniform(0.0, 14.0, count)
+        ranges[::17] = np.nan
+        ranges[5::19] = np.inf
+        ranges[7::23] = -1.0
+        scan.angles, scan.ranges = angles, ranges
+        scan.intensities = scan.time_offsets = np.zeros(count)
+        compiled = scan_to_base(scan, mount, 0.3, 11.0)
+        monkeypatch.setattr(kernels, "AVAILABLE", False)
+        reference = scan_to_base(scan, mount, 0.3, 11.0)
+        monkeypatch.setattr(kernels, "AVAILABLE", True)
+        assert 0 < len(reference.beam_order) < count
+        np.testing.assert_array_equal(compiled.beam_order, reference.beam_order)
+        np.testing.assert_array_equal(compiled.points, reference.points)
+        assert compiled.sample_count == reference.sample_count == count
+
+
+def test_map_update_of_all_levels_at_once_equals_level_by_level() -> None:
+    config = SlamConfig()
+    scan = synthetic_scan(
+        room_segments(), static_pose(np.zeros(3)), 0.0, noise=0.003, rng=np.random.default_rng(4)
+    )
+    returns = scan_to_base(scan, np.zeros(3), 0.15, 12.0)
+    mount = np.array([0.1, 0.0, 0.0])
+    fused = new_map_levels(config, (0.0, 0.0))
+    separate = new_map_levels(config, (0.0, 0.0))
+    for pose in (np.array([0.2, 0.1, 0.05]), np.array([3.5, -2.0, 1.0]), np.array([-9.0, 7.0, -2.5])):
+        update_map(fused, pose, returns.points, returns.beam_order, returns.sample_count, mount)
+        endpoints = transform_points(pose, returns.points)
+        sensor = sensor_position(pose, mount)
+        for grid in separate:
+            outline = fan_outline(
+                sensor, endpoints, returns.beam_order, returns.sample_count, grid.resolution
+            )
+            grid.update(sensor, endpoints, outline)
+    for a, b in zip(fused, separate, strict=True):
+        np.testing.assert_array_equal(a.origin, b.origin)  # both grew to the far poses
+        np.testing.assert_array_equal(a.log_odds, b.log_odds)
+        np.testing.assert_array_equal(a.probability, b.probability)
+        assert np.abs(a.log_odds).max() > 1.0
+
+
+def test_translation_constraint_equals_the_eigenvalues_of_the_schur_complement() -> None:
+    rng = np.random.default_rng(5)
+    for scale in (1e-3, 1.0, 1e4):
+        for _ in range(20):
+            root = rng.normal(size=(3, 3)) * scale
+            hessian = root @ root.T
+            schur = hessian[:2, :2] - np.outer(hessian[:2, 2], hessian[:2, 2]) / hessian[2, 2]
+            expected = np.linalg.eigvalsh(schur)
+            smallest, ratio = translation_constraint(hessian)
+            assert smallest == pytest.approx(max(expected[0], 0.0), rel=1e-9, abs=1e-12 * expected[1])
+            assert ratio == pytest.approx(max(expected[0], 0.0) / expected[1], rel=1e-9, abs=1e-12)
+    corridor = np.diag([0.0, 50.0, 0.0])  # nothing along x, nothing on the heading
+    assert translation_constraint(corridor) == (0.0, 0.0)
+    assert translation_constraint(np.zeros((3, 3))) == (0.0, 0.0)

@@ -7,12 +7,13 @@ the motion between the two times: p_i' = (⊖T(stamp) ⊕ T(stamp + Δt_i)) ⊕ 
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 from numpy.typing import NDArray
 
 from roverscan.session.records import LaserScan
+from roverscan.slam import kernels
 from roverscan.slam.se2 import PoseTrack, compose, exp_twist, relative, transform_points
 
 FloatArray = NDArray[np.float64]
@@ -27,11 +28,49 @@ class ScanPoints:
     sample_count: int  # all samples of the scan, with or without a return
 
 
+@dataclass
+class _BeamDirectionMemo:
+    """cos and sin of the last scan's beam angles, kept with the angles' bytes (a scanner's scans
+    nearly always share their angles)."""
+
+    angles: bytes = b""
+    cosines: FloatArray = field(default_factory=lambda: np.zeros(0))
+    sines: FloatArray = field(default_factory=lambda: np.zeros(0))
+
+    def of(self, angles: FloatArray) -> tuple[FloatArray, FloatArray]:
+        angles = np.ascontiguousarray(angles, dtype=np.float64)
+        key = angles.tobytes()
+        if key != self.angles:
+            self.cosines, self.sines = np.cos(angles), np.sin(angles)
+            self.angles = key
+        return self.cosines, self.sines
+
+
+_BEAM_DIRECTIONS = _BeamDirectionMemo()
+
+
 def scan_to_base(
     scan: LaserScan, mount_pose: FloatArray, min_range_m: float, max_range_m: float
 ) -> ScanPoints:
     """The scan's returns inside [min, max] range as points in base_link (not de-skewed)."""
     ranges = scan.ranges
+    if kernels.AVAILABLE and ranges.dtype == np.float64:
+        # One compiled pass, the beams' cosines and sines kept while the scans' angles repeat.
+        cosines, sines = _BEAM_DIRECTIONS.of(scan.angles)
+        points, index = kernels.scan_to_base(
+            ranges,
+            cosines,
+            sines,
+            float(scan.range_min),
+            float(scan.range_max),
+            float(min_range_m),
+            float(max_range_m),
+            float(mount_pose[0]),
+            float(mount_pose[1]),
+            float(np.cos(mount_pose[2])),
+            float(np.sin(mount_pose[2])),
+        )
+        return ScanPoints(points, index, len(ranges))
     usable = scan.valid & (ranges >= min_range_m) & (ranges <= max_range_m)
     index = np.flatnonzero(usable)
     r = ranges[index]

@@ -189,6 +189,75 @@ class LogOddsGrid:
         self._probability_deferred = False
         self._probability_exact = True
 
+    def _update_window(self, lower: FloatArray, upper: FloatArray) -> tuple[int, int, int, int]:
+        """Grow the grid to hold the box [lower, upper] of an update, and return the update's
+        window of cells (first column, first row, end column, end row)."""
+        self._probability_exact = False
+        res = self.resolution
+        self.ensure_contains(lower, upper, margin_m=4 * res)
+        origin_x, origin_y = float(self.origin[0]), float(self.origin[1])
+        c_lo = math.floor((float(lower[0]) - origin_x) / res) - 1
+        r_lo = math.floor((float(lower[1]) - origin_y) / res) - 1
+        c_hi = math.ceil((float(upper[0]) - origin_x) / res) + 2
+        r_hi = math.ceil((float(upper[1]) - origin_y) / res) + 2
+        return c_lo, r_lo, c_hi, r_hi
+
+    def _apply_fan(
+        self,
+        mask: NDArray[np.uint8],
+        polygon: NDArray[np.int32],
+        cells: NDArray[np.intp],
+        r_lo: int,
+        c_lo: int,
+    ) -> None:
+        """Rasterise the fan polygon into ``mask`` (the window at r_lo, c_lo) and apply the free
+        and occupied cells (compiled path)."""
+        cv2.fillPoly(mask, [polygon], 1, lineType=cv2.LINE_8, shift=_POLY_SHIFT)
+        kernels.update_cells(
+            self.log_odds,
+            self.probability,
+            mask,
+            int(r_lo),
+            int(c_lo),
+            cells,
+            self.log_odds_free,
+            self.log_odds_occupied,
+            self.log_odds_limit,
+            not self._probability_deferred,
+        )
+
+    def update_fan(
+        self,
+        sensor_xy: FloatArray,
+        endpoints: FloatArray,
+        beam_order: NDArray[np.intp],
+        sample_count: int,
+        lower: FloatArray,
+        upper: FloatArray,
+    ) -> None:
+        """:meth:`update` with the fan outline made here (returns pulled back by one cell, as
+        ``pipeline.fan_outline`` makes it) and the box [lower, upper] of the returns and the sensor
+        given — one compiled call per level instead of three (compiled path only)."""
+        if len(endpoints) == 0:
+            return
+        c_lo, r_lo, c_hi, r_hi = self._update_window(lower, upper)
+        mask = np.zeros(self.log_odds[r_lo:r_hi, c_lo:c_hi].shape, dtype=np.uint8)
+        polygon, cells = kernels.fan_polygon(
+            float(sensor_xy[0]),
+            float(sensor_xy[1]),
+            endpoints,
+            beam_order,
+            sample_count,
+            self.resolution,
+            float(self.origin[0]),
+            float(self.origin[1]),
+            self.resolution,
+            int(c_lo),
+            int(r_lo),
+            _POLY_SHIFT,
+        )
+        self._apply_fan(mask, polygon, cells, r_lo, c_lo)
+
     def update(self, sensor_xy: FloatArray, endpoints: FloatArray, free_endpoints: FloatArray) -> None:
         """Hector's map update: cells the beams crossed become freer, the end cells more occupied.
 
@@ -198,19 +267,13 @@ class LogOddsGrid:
         """
         if len(endpoints) == 0:
             return
-        self._probability_exact = False
         res = self.resolution
         if kernels.AVAILABLE:
             lower, upper = kernels.box_around(endpoints, sensor_xy)
         else:
             lower = np.minimum(endpoints.min(axis=0), sensor_xy)
             upper = np.maximum(endpoints.max(axis=0), sensor_xy)
-        self.ensure_contains(lower, upper, margin_m=4 * res)
-        origin_x, origin_y = float(self.origin[0]), float(self.origin[1])
-        c_lo = math.floor((float(lower[0]) - origin_x) / res) - 1
-        r_lo = math.floor((float(lower[1]) - origin_y) / res) - 1
-        c_hi = math.ceil((float(upper[0]) - origin_x) / res) + 2
-        r_hi = math.ceil((float(upper[1]) - origin_y) / res) + 2
+        c_lo, r_lo, c_hi, r_hi = self._update_window(lower, upper)
         window = self.log_odds[r_lo:r_hi, c_lo:c_hi]
         mask = np.zeros(window.shape, dtype=np.uint8)
         if kernels.AVAILABLE:
@@ -224,19 +287,7 @@ class LogOddsGrid:
                 int(r_lo),
                 _POLY_SHIFT,
             )
-            cv2.fillPoly(mask, [polygon], 1, lineType=cv2.LINE_8, shift=_POLY_SHIFT)
-            kernels.update_cells(
-                self.log_odds,
-                self.probability,
-                mask,
-                int(r_lo),
-                int(c_lo),
-                cells,
-                self.log_odds_free,
-                self.log_odds_occupied,
-                self.log_odds_limit,
-                not self._probability_deferred,
-            )
+            self._apply_fan(mask, polygon, cells, r_lo, c_lo)
             return
         outline = np.round((free_endpoints - self.origin) / res * (1 << _POLY_SHIFT)).astype(np.int32)
         outline -= np.array([c_lo, r_lo], dtype=np.int32) << _POLY_SHIFT

@@ -221,6 +221,26 @@ def _update_cells(
                     probability_row[col0 + j] = p / (p + (1.0 - p) * shrink)
 
 
+def _fan_polygon(
+    sensor_x: float,
+    sensor_y: float,
+    endpoints: FloatArray,
+    beam_order: NDArray[np.intp],
+    sample_count: int,
+    clearance_m: float,
+    origin_x: float,
+    origin_y: float,
+    resolution: float,
+    col0: int,
+    row0: int,
+    shift: int,
+) -> tuple[NDArray[np.int32], NDArray[np.intp]]:
+    """_fan_outline and then _fan_cells in one call (a map update's per-level work before the
+    rasteriser): the fixed-point free-space polygon and the returns' cells."""
+    outline = _fan_outline(sensor_x, sensor_y, endpoints, beam_order, sample_count, clearance_m)
+    return _fan_cells(outline, endpoints, origin_x, origin_y, resolution, col0, row0, shift)
+
+
 def _box_around(points: FloatArray, centre: FloatArray) -> tuple[FloatArray, FloatArray]:
     """The smallest box (lower corner, upper corner) holding the points (N, 2) and ``centre``."""
     lower = centre.copy()
@@ -270,6 +290,55 @@ def _facing_returns(points: FloatArray, direction_x: float, direction_y: float, 
             if abs(tx * direction_x + ty * direction_y) / max(length, 1e-9) < max_sine:
                 count += 1
     return count
+
+
+def _scan_to_base(
+    ranges: FloatArray,
+    cosines: FloatArray,
+    sines: FloatArray,
+    sensor_min_m: float,
+    sensor_max_m: float,
+    min_range_m: float,
+    max_range_m: float,
+    mount_x: float,
+    mount_y: float,
+    mount_cos: float,
+    mount_sin: float,
+) -> tuple[FloatArray, NDArray[np.intp]]:
+    """deskew.scan_to_base in one compiled loop: the returns finite, inside the sensor's
+    [sensor_min_m, sensor_max_m] and inside [min_range_m, max_range_m], at r·(cos, sin) of their
+    angle (given, as numpy computes them), moved by the mount — the same arithmetic, in the same
+    order, as se2.transform_points."""
+    count = 0
+    for i in range(ranges.shape[0]):
+        r = ranges[i]
+        if (
+            math.isfinite(r)
+            and r >= sensor_min_m
+            and r <= sensor_max_m
+            and r >= min_range_m
+            and r <= max_range_m
+        ):
+            count += 1
+    index = np.empty(count, dtype=np.intp)
+    points = np.empty((count, 2))
+    k = 0
+    for i in range(ranges.shape[0]):
+        r = ranges[i]
+        if (
+            math.isfinite(r)
+            and r >= sensor_min_m
+            and r <= sensor_max_m
+            and r >= min_range_m
+            and r <= max_range_m
+        ):
+            px = r * cosines[i]
+            py = r * sines[i]
+            points[k, 0] = mount_x + mount_cos * px - mount_sin * py
+            points[k, 1] = mount_y + mount_sin * px + mount_cos * py
+            index[k] = i
+            k += 1
+    return points, index
 
 
 def _fan_outline(
@@ -792,10 +861,12 @@ if AVAILABLE:
     _gauss_newton_level = njit(cache=True, nogil=True)(_gauss_newton_level)
     _update_cells = njit(cache=True, nogil=True)(_update_cells)
     _fan_outline = njit(cache=True, nogil=True)(_fan_outline)
+    _scan_to_base = njit(cache=True, nogil=True)(_scan_to_base)
     _facing_returns = njit(cache=True, nogil=True)(_facing_returns)
     _deskew_by_velocity = njit(cache=True, nogil=True)(_deskew_by_velocity)
     _box_around = njit(cache=True, nogil=True)(_box_around)
     _fan_cells = njit(cache=True, nogil=True)(_fan_cells)
+    _fan_polygon = njit(cache=True, nogil=True)(_fan_polygon)
     _nearest_in_cells = njit(cache=True, nogil=True)(_nearest_in_cells)
     _point_to_line_normal_equations = njit(cache=True, nogil=True)(_point_to_line_normal_equations)
     _refine_point_to_line = njit(cache=True, nogil=True)(_refine_point_to_line)
@@ -806,10 +877,12 @@ if AVAILABLE:
 hessian_kernel = _hessian
 update_cells = _update_cells
 fan_outline = _fan_outline
+scan_to_base = _scan_to_base
 facing_returns = _facing_returns
 deskew_by_velocity = _deskew_by_velocity
 box_around = _box_around
 fan_cells = _fan_cells
+fan_polygon = _fan_polygon
 gauss_newton_level = _gauss_newton_level
 nearest_in_cells = _nearest_in_cells
 point_to_line_normal_equations = _point_to_line_normal_equations

@@ -19,6 +19,7 @@ direction, and Ω fills the missing direction so the estimate follows the odomet
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 from dataclasses import dataclass
 
@@ -209,13 +210,19 @@ def translation_constraint(scan_hessian: FloatArray) -> tuple[float, float]:
     the heading. Returns its smallest eigenvalue (per m²) and the ratio smallest/largest
     eigenvalue: near 0 in a featureless corridor (one direction unconstrained), near 1 in a room.
     """
-    h_tt = scan_hessian[:2, :2]
-    h_tr = scan_hessian[:2, 2]
-    h_rr = scan_hessian[2, 2]
-    schur = h_tt - np.outer(h_tr, h_tr) / h_rr if h_rr > 1e-12 else h_tt
-    eigenvalues = np.linalg.eigvalsh(schur)
-    smallest = max(float(eigenvalues[0]), 0.0)
-    largest = float(eigenvalues[1])
+    (xx, xy, xr), (_, yy, yr), (_, _, rr) = np.asarray(scan_hessian, dtype=np.float64).tolist()
+    if rr > 1e-12:
+        xx, xy, yy = xx - xr * xr / rr, xy - xr * yr / rr, yy - yr * yr / rr
+    # The eigenvalues of the symmetric 2×2 in closed form (LAPACK's dlae2: the smaller one from the
+    # determinant, without the cancellation of mean − spread); eigvalsh cost ~40 µs per scan.
+    mean = 0.5 * (xx + yy)
+    spread = math.hypot(0.5 * (xx - yy), xy)
+    largest = mean + spread
+    if largest > 1e-300:
+        smallest = (xx * yy - xy * xy) / largest
+    else:
+        smallest = mean - spread
+    smallest = max(smallest, 0.0)
     return smallest, (smallest / largest if largest > 1e-12 else 0.0)
 
 

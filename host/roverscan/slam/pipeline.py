@@ -131,6 +131,26 @@ def range_weights(ranges: FloatArray, half_weight_range_m: float | None) -> Floa
     return 1.0 / (1.0 + (ranges / half_weight_range_m) ** 2)
 
 
+@dataclass
+class _BeamSpacingMemo:
+    """The median beam step of the last scan's angles, kept with the angles' bytes: a scanner's
+    scans nearly always share their angles, and the median of a 361-beam scan's steps cost ~60 µs
+    per scan (~10 % of the Freiburg 079 front end)."""
+
+    angles: bytes = b""
+    spacing: float = 0.0
+
+    def of(self, angles: FloatArray) -> float:
+        key = np.ascontiguousarray(angles, dtype=np.float64).tobytes()
+        if key != self.angles:
+            self.spacing = float(np.median(np.abs(np.diff(angles))))
+            self.angles = key
+        return self.spacing
+
+
+_BEAM_SPACING = _BeamSpacingMemo()
+
+
 def residual_sigma(scan: LaserScan, config: SlamConfig) -> float:
     """The grid residual σ for a scan: ``scan_residual_sigma``, scaled by √(reference / spacing)
     where the scan's beams (median angle step) are closer than ``scan_residual_beam_spacing_rad``
@@ -139,7 +159,7 @@ def residual_sigma(scan: LaserScan, config: SlamConfig) -> float:
     reference = config.scan_residual_beam_spacing_rad
     if reference is None or len(scan.angles) < 2:
         return config.scan_residual_sigma
-    spacing = float(np.median(np.abs(np.diff(scan.angles))))
+    spacing = _BEAM_SPACING.of(scan.angles)
     if spacing <= 0.0 or spacing >= 0.99 * reference:
         return config.scan_residual_sigma
     return config.scan_residual_sigma * float(np.sqrt(reference / spacing))
@@ -598,6 +618,12 @@ def update_map(
     """Enter one scan (base_link returns) seen from ``pose`` into every map level."""
     endpoints = transform_points(pose, points)
     sensor_xy = sensor_position(pose, mount)
+    if kernels.AVAILABLE and len(endpoints):
+        # The box once for all levels, each level's outline, polygon and cells in one call.
+        lower, upper = kernels.box_around(endpoints, sensor_xy)
+        for grid in levels:
+            grid.update_fan(sensor_xy, endpoints, beam_order, sample_count, lower, upper)
+        return
     for grid in levels:
         outline = fan_outline(sensor_xy, endpoints, beam_order, sample_count, grid.resolution)
         grid.update(sensor_xy, endpoints, outline)
