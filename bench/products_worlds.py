@@ -13,8 +13,10 @@ of ``roverscan.cloud.denoise`` and what the range noise alone puts on the wall p
 summary per kind of figure over all runs follows (count within target, mean, standard deviation
 and largest error).
 
-``--cache DIR`` keeps the simulated sessions (DIR/WORLD-SEED/session) and reuses them, so a change
-of the processing is measured on the same recordings; ``--keep DIR`` keeps each run's products
+``--cache DIR`` keeps the simulated sessions (DIR/WORLD-SEED/session) and each rover's SLAM result
+(DIR/WORLD-SEED/slam-ROVER.pkl) and reuses both, so a change of the processing is measured on the
+same recordings and the same maps (the 3D cloud is built again from the cached trajectory; delete
+the .pkl files to map again with the current SLAM); ``--keep DIR`` keeps each run's products
 (DIR/WORLD-SEED/report.json and the rest).
 
 ``--true-poses`` builds every rover's cloud from its true path (expressed in the SLAM's map frame
@@ -26,6 +28,7 @@ read at the recorded sample times: the SLAM's heading fits it best with no time 
 from __future__ import annotations
 
 import argparse
+import pickle
 import shutil
 import tempfile
 import time
@@ -138,6 +141,43 @@ def mapping_on_true_poses(session: Path) -> Iterator[None]:
         process.map_rover = slam_mapping
 
 
+@contextmanager
+def slam_cached(directory: Path | None) -> Iterator[None]:
+    """While active, each rover's SLAM result is read from ``directory``/slam-ROVER.pkl when there
+    (else computed and written there), so the products are compared on the same maps."""
+    if directory is None:
+        yield
+        return
+    import roverscan.slam as slam_module
+
+    mapping = process.map_rover
+    run_slam = slam_module.run_slam
+
+    def map_rover_cached(rover_id: str, *args: Any) -> process.RoverMap:
+        path = directory / f"slam-{rover_id}.pkl"
+
+        def cached_slam(*slam_args: Any, **slam_kwargs: Any) -> Any:
+            if path.exists():
+                with path.open("rb") as fh:
+                    return pickle.load(fh)
+            result = run_slam(*slam_args, **slam_kwargs)
+            with path.open("wb") as fh:
+                pickle.dump(result, fh)
+            return result
+
+        slam_module.run_slam = cached_slam  # map_rover imports it from roverscan.slam when called
+        try:
+            return mapping(rover_id, *args)
+        finally:
+            slam_module.run_slam = run_slam
+
+    process.map_rover = map_rover_cached
+    try:
+        yield
+    finally:
+        process.map_rover = mapping
+
+
 def run_world(
     world: str, seed: int, cache: Path | None, keep: Path | None, true_poses: bool = False
 ) -> tuple[dict[str, Any], float]:
@@ -154,8 +194,9 @@ def run_world(
         if run_dir.exists():
             shutil.rmtree(run_dir)
         cpu = time.process_time()
-        with mapping_on_true_poses(session) if true_poses else nullcontext():
-            report = process_session(session, run_dir, force=True)
+        with slam_cached(session.parent if cache else None):
+            with mapping_on_true_poses(session) if true_poses else nullcontext():
+                report = process_session(session, run_dir, force=True)
         return report, time.process_time() - cpu
 
 
@@ -192,7 +233,9 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--worlds", default=",".join(WORLDS))
     parser.add_argument("--seeds", default="7")
-    parser.add_argument("--cache", type=Path, default=None, help="keep and reuse simulated sessions here")
+    parser.add_argument(
+        "--cache", type=Path, default=None, help="keep and reuse simulated sessions and SLAM results here"
+    )
     parser.add_argument("--keep", type=Path, default=None, help="keep each run's products here")
     parser.add_argument(
         "--true-poses", action="store_true", help="build the clouds from the true paths, not the SLAM's"
