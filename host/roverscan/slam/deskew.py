@@ -7,7 +7,7 @@ the motion between the two times: p_i' = (⊖T(stamp) ⊕ T(stamp + Δt_i)) ⊕ 
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import NDArray
@@ -28,22 +28,22 @@ class ScanPoints:
     sample_count: int  # all samples of the scan, with or without a return
 
 
-@dataclass
 class _BeamDirectionMemo:
     """cos and sin of the last scan's beam angles, kept with the angles' bytes (a scanner's scans
-    nearly always share their angles)."""
+    nearly always share their angles). Held as one tuple, read and replaced whole, so threads
+    sharing it never see one scan's key with another's values."""
 
-    angles: bytes = b""
-    cosines: FloatArray = field(default_factory=lambda: np.zeros(0))
-    sines: FloatArray = field(default_factory=lambda: np.zeros(0))
+    def __init__(self) -> None:
+        self._entry: tuple[bytes, FloatArray, FloatArray] = (b"", np.zeros(0), np.zeros(0))
 
     def of(self, angles: FloatArray) -> tuple[FloatArray, FloatArray]:
         angles = np.ascontiguousarray(angles, dtype=np.float64)
         key = angles.tobytes()
-        if key != self.angles:
-            self.cosines, self.sines = np.cos(angles), np.sin(angles)
-            self.angles = key
-        return self.cosines, self.sines
+        entry = self._entry
+        if entry[0] != key:
+            entry = (key, np.cos(angles), np.sin(angles))
+            self._entry = entry
+        return entry[1], entry[2]
 
 
 _BEAM_DIRECTIONS = _BeamDirectionMemo()

@@ -131,21 +131,21 @@ def range_weights(ranges: FloatArray, half_weight_range_m: float | None) -> Floa
     return 1.0 / (1.0 + (ranges / half_weight_range_m) ** 2)
 
 
-@dataclass
 class _BeamSpacingMemo:
     """The median beam step of the last scan's angles, kept with the angles' bytes: a scanner's
     scans nearly always share their angles, and the median of a 361-beam scan's steps cost ~60 µs
-    per scan (~10 % of the Freiburg 079 front end)."""
+    per scan (~10 % of the Freiburg 079 front end). Held as one tuple, read and replaced whole."""
 
-    angles: bytes = b""
-    spacing: float = 0.0
+    def __init__(self) -> None:
+        self._entry: tuple[bytes, float] = (b"", 0.0)
 
     def of(self, angles: FloatArray) -> float:
         key = np.ascontiguousarray(angles, dtype=np.float64).tobytes()
-        if key != self.angles:
-            self.spacing = float(np.median(np.abs(np.diff(angles))))
-            self.angles = key
-        return self.spacing
+        entry = self._entry
+        if entry[0] != key:
+            entry = (key, float(np.median(np.abs(np.diff(angles)))))
+            self._entry = entry
+        return entry[1]
 
 
 _BEAM_SPACING = _BeamSpacingMemo()
