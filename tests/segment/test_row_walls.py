@@ -6,7 +6,13 @@ import numpy as np
 
 from roverscan.cloud.build import Cloud, PointSource
 from roverscan.measure.dimensions import measure_space
-from roverscan.segment.planes import PlaneKind, SegmentationParams, segment_planes
+from roverscan.segment.planes import (
+    PlaneKind,
+    SegmentationParams,
+    _Fragment,
+    _refit_unambiguous,
+    segment_planes,
+)
 
 LENGTH, WIDTH, HEIGHT, SCANNER_Z = 12.0, 2.4, 3.0, 0.245
 
@@ -187,3 +193,43 @@ def test_a_room_face_beside_a_door_measured_from_near_is_no_row_wall() -> None:
     pieces = segment_planes(cloud, SegmentationParams(max_row_continuation_m=np.inf))
     beside_door = [p for p in pieces.planes if p.horizontal_row and abs(p.normal[1]) > 0.99]
     assert len(beside_door) == 2
+
+
+def test_a_plane_at_the_scanner_s_height_leaves_a_far_face_its_horizontal_returns() -> None:
+    # A face at y = 5 seen from far (σ 4 cm), most of its returns from the horizontal lidar,
+    # holding the precise returns of a door reveal behind it (x = 6, up to 8 cm behind); a plane at
+    # the scanner's height made of horizontal-lidar returns has every one of the face's
+    # horizontal returns in its band. The face's final fit keeps them and is not pulled onto
+    # the reveal; with the scanner-height plane counted as a surface it is.
+    rng = np.random.default_rng(3)
+    face_y, n_h, n_v, n_r, n_s = 5.0, 3000, 150, 450, 3000
+    x_h, x_v = rng.uniform(2.0, 10.0, n_h), rng.uniform(2.0, 10.0, n_v)
+    far_h = np.column_stack([x_h, face_y + rng.normal(0.0, 0.04, n_h), np.full(n_h, SCANNER_Z)])
+    far_v = np.column_stack([x_v, face_y + rng.normal(0.0, 0.04, n_v), rng.uniform(0.0, HEIGHT, n_v)])
+    reveal = np.column_stack(
+        [np.full(n_r, 6.0), rng.uniform(face_y, face_y + 0.08, n_r), rng.uniform(0.0, 2.1, n_r)]
+    )
+    floor_level = np.column_stack(
+        [rng.uniform(0.0, 12.0, n_s), rng.uniform(0.0, 4.8, n_s), np.full(n_s, SCANNER_Z)]
+    )
+    points = np.vstack([far_h, far_v, reveal, floor_level])
+    h, v = int(PointSource.HORIZONTAL), int(PointSource.VERTICAL)
+    source = np.array([h] * n_h + [v] * (n_v + n_r) + [h] * n_s, np.uint8)
+    sigma = np.concatenate([np.full(n_h + n_v, 0.04), np.full(n_r, 0.0005), np.full(n_s, 0.01)])
+    face_members = np.arange(n_h + n_v + n_r)
+    height_members = np.concatenate([np.arange(n_h), np.arange(n_h + n_v + n_r, len(points))])
+    params = SegmentationParams()
+
+    def refit(with_source: bool) -> _Fragment:
+        face = _Fragment(np.array([0.0, 1.0, 0.0]), face_y, face_members, face_members)
+        height = _Fragment(np.array([0.0, 0.0, 1.0]), SCANNER_Z, height_members, height_members)
+        kinds = [PlaneKind.WALL, PlaneKind.OTHER]
+        _refit_unambiguous(points, [face, height], kinds, params, sigma, source if with_source else None)
+        return face
+
+    face = refit(with_source=True)
+    assert abs(face.offset - face_y) < 0.005
+    assert len(face.fit) > n_h // 2
+    pulled = refit(with_source=False)
+    assert len(pulled.fit) < n_h // 2
+    assert abs(pulled.offset - face_y) > 0.01

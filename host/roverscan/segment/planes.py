@@ -636,6 +636,7 @@ def _refit_unambiguous(
     kinds: list[PlaneKind],
     params: SegmentationParams,
     range_sigma: FloatArray | None = None,
+    source: Any = None,
 ) -> None:
     """Final least-squares fit of every plane on the points that lie near it and near no other plane.
 
@@ -645,8 +646,20 @@ def _refit_unambiguous(
     which removes the bias symmetrically. Planes through horizontal-lidar rows keep their own
     fit and take no part: a row in line with a wall plane (returns beyond the patches the wall
     took) would otherwise take the wall's own points out of its fit (corridor width +0.01 →
-    −2.73 cm, new building, seed 7).
+    −2.73 cm, new building, seed 7). Neither does a plane at the scanner's own height (horizontal,
+    made mostly of horizontal-lidar returns, with ``source``): every horizontal-lidar return
+    within its extent lies in its band, so it took the horizontal returns of the far faces out
+    of their fits, leaving their vertical-lidar returns and the precise returns of the door
+    reveals behind them (new building, true path, seed 7: a room face 4 cm into its wall).
     """
+    aside = [f.horizontal_row for f in fragments]
+    if source is not None:
+        horizontal = np.asarray(source) == PointSource.HORIZONTAL
+        cos_h = np.cos(np.radians(params.horizontal_tolerance_deg))
+        aside = [
+            a or (abs(float(f.normal[2])) >= cos_h and float(np.mean(horizontal[f.members])) >= 0.5)
+            for a, f in zip(aside, fragments, strict=True)
+        ]
     bands = []
     for f, kind in zip(fragments, kinds, strict=True):
         f.normal, f.offset = _fit_fragment(points, f.fit, kind == PlaneKind.WALL and params.plumb_walls)
@@ -654,8 +667,8 @@ def _refit_unambiguous(
         sigma = 1.4826 * float(np.median(residual))
         bands.append(float(np.clip(3.0 * sigma, params.min_band_m, params.max_band_m)))
     near = np.zeros(len(points), dtype=np.int16)
-    for f, kind, band in zip(fragments, kinds, bands, strict=True):
-        if f.horizontal_row:
+    for f, kind, band, apart in zip(fragments, kinds, bands, aside, strict=True):
+        if apart:
             continue
         inside = np.flatnonzero(np.abs(points @ f.normal - f.offset) < band)
         # Only where the plane is: within its members' extent along its axes, plus a margin. A
@@ -675,8 +688,8 @@ def _refit_unambiguous(
             & (uv[:, 1] <= extent[3] + margin)
         )
         near[inside[within]] += 1
-    for f, kind, band in zip(fragments, kinds, bands, strict=True):
-        if f.horizontal_row:
+    for f, kind, band, apart in zip(fragments, kinds, bands, aside, strict=True):
+        if apart:
             continue
         own = f.members[(np.abs(points[f.members] @ f.normal - f.offset) < band) & (near[f.members] == 1)]
         if len(own) >= 3:
@@ -896,7 +909,7 @@ def segment_planes(
 
     if params.merge_same_surface:
         _merge_same_surface(p, view, fragments, kinds, params)
-    _refit_unambiguous(p, fragments, kinds, params, range_sigma)
+    _refit_unambiguous(p, fragments, kinds, params, range_sigma, source)
     planes: list[Plane] = []
     order = sorted(range(len(fragments)), key=lambda i: -len(fragments[i].members))
     for i in order:
