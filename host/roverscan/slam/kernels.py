@@ -309,36 +309,21 @@ def _scan_to_base(
     [sensor_min_m, sensor_max_m] and inside [min_range_m, max_range_m], at r·(cos, sin) of their
     angle (given, as numpy computes them), moved by the mount — the same arithmetic, in the same
     order, as se2.transform_points."""
-    count = 0
-    for i in range(ranges.shape[0]):
-        r = ranges[i]
-        if (
-            math.isfinite(r)
-            and r >= sensor_min_m
-            and r <= sensor_max_m
-            and r >= min_range_m
-            and r <= max_range_m
-        ):
-            count += 1
-    index = np.empty(count, dtype=np.intp)
-    points = np.empty((count, 2))
+    low = max(sensor_min_m, min_range_m)
+    high = min(sensor_max_m, max_range_m)
+    index = np.empty(ranges.shape[0], dtype=np.intp)
+    points = np.empty((ranges.shape[0], 2))
     k = 0
     for i in range(ranges.shape[0]):
         r = ranges[i]
-        if (
-            math.isfinite(r)
-            and r >= sensor_min_m
-            and r <= sensor_max_m
-            and r >= min_range_m
-            and r <= max_range_m
-        ):
+        if math.isfinite(r) and r >= low and r <= high:
             px = r * cosines[i]
             py = r * sines[i]
             points[k, 0] = mount_x + mount_cos * px - mount_sin * py
             points[k, 1] = mount_y + mount_sin * px + mount_cos * py
             index[k] = i
             k += 1
-    return points, index
+    return points[:k].copy(), index[:k].copy()
 
 
 def _fan_outline(
