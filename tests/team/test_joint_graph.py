@@ -132,3 +132,12 @@ def test_trajectory_fit_recovers_a_rigid_motion_and_centres_a_stretch() -> None:
     stretched[:, 0] *= 1.01
     fit = trajectory_fit(poses, stretched)
     assert abs(fit[0] - 0.1) < 1e-9 and abs(fit[1]) < 1e-9 and abs(fit[2]) < 1e-12
+
+
+def test_a_short_survey_keeps_enough_keyframes_tried_for_scan_matches() -> None:
+    from roverscan.team.joint_graph import SCAN_MATCH_MIN_TRIED, SCAN_MATCH_STRIDE, _match_stride
+
+    assert _match_stride(400) == SCAN_MATCH_STRIDE
+    for count in (3, 12, 14, 17, 30):
+        tried = len(range(0, count, _match_stride(count)))
+        assert tried >= min(count, SCAN_MATCH_MIN_TRIED)

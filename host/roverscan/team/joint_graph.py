@@ -70,6 +70,11 @@ SCAN_MATCH_RADIUS_M = 2.0
 # wall lines, on cached maps (seeds 7/1/8 × four scenarios): the same figures within noise
 # (aligned meeting error 1.58 -> 1.52 cm mean, placed walls 3.48 -> 3.41 cm) at half the matching.
 SCAN_MATCH_STRIDE = 4
+# ... but a short survey keeps at least this many keyframes of B tried: a rover of a dozen
+# keyframes matched at every fourth gave four matches in a two-rover corridor drive of 1.5 m, and
+# the joint graph, free along the travel of mostly degenerate steps, turned it 24° onto them
+# (every other keyframe: six matches, the map kept).
+SCAN_MATCH_MIN_TRIED = 6
 # A's submap holds its nearest keyframe and this many either side.
 SUBMAP_HALF_KEYFRAMES = 3
 # UWB ranges are pooled over this long (s): both radios range at ~10 Hz each.
@@ -619,10 +624,16 @@ def position_only(information: FloatArray) -> FloatArray:
     return out
 
 
+def _match_stride(keyframes: int) -> int:
+    """Every how many of B's ``keyframes`` is matched: ``SCAN_MATCH_STRIDE``, less where that would
+    try fewer than ``SCAN_MATCH_MIN_TRIED`` of them."""
+    return max(1, min(SCAN_MATCH_STRIDE, keyframes // SCAN_MATCH_MIN_TRIED))
+
+
 def _scan_match_edges(
     a: RoverChain, b: RoverChain, poses: FloatArray, settings: LoopSearchSettings
 ) -> list[MatchEdge]:
-    """Match every ``SCAN_MATCH_STRIDE``-th keyframe of B against a submap of A's nearest
+    """Match every ``_match_stride``-th keyframe of B against a submap of A's nearest
     keyframes; each verified match becomes an edge (added to the graph by the caller)."""
     if len(a.keyframes) == 0 or len(b.keyframes) == 0:
         return []
@@ -630,7 +641,7 @@ def _scan_match_edges(
     travel = _keyframe_travel(b, poses)
     submaps: dict[int, Submap] = {}
     edges: list[MatchEdge] = []
-    for k in range(0, len(b.keyframes), SCAN_MATCH_STRIDE):
+    for k in range(0, len(b.keyframes), _match_stride(len(b.keyframes))):
         b_pose = poses[b.keyframe_nodes[k]]
         distance = np.hypot(a_poses[:, 0] - b_pose[0], a_poses[:, 1] - b_pose[1])
         centre = int(np.argmin(distance))
@@ -663,7 +674,7 @@ def _scan_match_edges(
 def _grid_match_edges(
     a_map: RoverMap, a: RoverChain, b: RoverChain, a_placement: FloatArray, poses: FloatArray
 ) -> list[MatchEdge]:
-    """Match every ``SCAN_MATCH_STRIDE``-th keyframe of B against A's occupancy grid (its occupied
+    """Match every ``_match_stride``-th keyframe of B against A's occupancy grid (its occupied
     cells, in A's map frame = A's first node) within a tight window; each verified match becomes an
     edge from A's first node (tried: from A's keyframe nearest to B, which let B's matches bend A —
     new-building ×3 reference walls 3.0 → 4.5 cm)."""
@@ -684,7 +695,7 @@ def _grid_match_edges(
     first = int(a.nodes[0])  # the edge is written from A's first node, wherever it sits
     travel = _keyframe_travel(b, poses)
     edges: list[MatchEdge] = []
-    for k in range(0, len(b.keyframes), SCAN_MATCH_STRIDE):
+    for k in range(0, len(b.keyframes), _match_stride(len(b.keyframes))):
         guess = relative(frame, poses[b.keyframe_nodes[k]])
         if len(b.keyframes[k].points) < 20:
             continue
