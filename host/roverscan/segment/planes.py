@@ -483,7 +483,8 @@ def _row_walls(
             sigma = 1.4826 * float(np.median(residual[near]))
             band = float(np.clip(3.0 * sigma, params.min_band_m, 3.0 * params.row_distance_m))
         on_line = np.flatnonzero(np.abs(xy @ normal2 - offset) < band)
-        u = xy[on_line] @ np.array([-normal2[1], normal2[0]])
+        tangent = np.array([-normal2[1], normal2[0]])
+        u = xy[on_line] @ tangent
         order = np.argsort(u)
         breaks = np.flatnonzero(np.diff(u[order]) > params.row_gap_m) + 1
         runs = np.split(order, breaks)
@@ -492,7 +493,7 @@ def _row_walls(
         taken = np.zeros(len(pool), dtype=bool)
         share = 0.0
         if len(longest):
-            all_u = xy @ np.array([-normal2[1], normal2[0]])
+            all_u = xy @ tangent
             scatter = (np.abs(xy @ normal2 - offset) < max(params.row_scatter_m, band)) & (
                 (all_u >= u[longest].min()) & (all_u <= u[longest].max())
             )
@@ -500,8 +501,7 @@ def _row_walls(
         own = True
         if context_xy is not None and len(longest):
             beside = np.abs(context_xy @ normal2 - offset) < max(params.row_scatter_m, band)
-            u_context = context_xy[beside] @ np.array([-normal2[1], normal2[0]])
-            tangent = np.array([-normal2[1], normal2[0]])
+            u_context = context_xy[beside] @ tangent
             foot = normal2 * offset
             run_u = u[longest]
             closed = (
@@ -655,10 +655,8 @@ def _refit_unambiguous(
     aside = [f.horizontal_row for f in fragments]
     if source is not None:
         horizontal = np.asarray(source) == PointSource.HORIZONTAL
-        cos_h = np.cos(np.radians(params.horizontal_tolerance_deg))
         aside = [
-            a or (abs(float(f.normal[2])) >= cos_h and float(np.mean(horizontal[f.members])) >= 0.5)
-            for a, f in zip(aside, fragments, strict=True)
+            a or _at_scanner_height(f, horizontal, params) for a, f in zip(aside, fragments, strict=True)
         ]
     bands = []
     for f, kind in zip(fragments, kinds, strict=True):
@@ -699,6 +697,13 @@ def _refit_unambiguous(
                 f.fit, f.normal, f.offset = _consistent_with_sigma(
                     points, own, range_sigma, params.plumb_walls, params
                 )
+
+
+def _at_scanner_height(f: _Fragment, horizontal: NDArray[np.bool_], params: SegmentationParams) -> bool:
+    """Whether the plane is the horizontal lidar's own scan height: horizontal, and made mostly of
+    horizontal-lidar returns (``horizontal`` marks them), which all lie in it."""
+    cos_h = np.cos(np.radians(params.horizontal_tolerance_deg))
+    return abs(float(f.normal[2])) >= cos_h and float(np.mean(horizontal[f.members])) >= 0.5
 
 
 def _plumb(normal: FloatArray) -> FloatArray:
@@ -880,12 +885,11 @@ def segment_planes(
         horizontal = np.asarray(source) == PointSource.HORIZONTAL
         taken = np.zeros(len(p), dtype=bool)
         sin_v = np.sin(np.radians(params.vertical_tolerance_deg))
-        cos_h = np.cos(np.radians(params.horizontal_tolerance_deg))
         for f in fragments:
-            nz = abs(float(f.normal[2]))
-            far_face = nz <= sin_v and _robust_sigma(p, f) >= params.row_in_far_face_sigma_m
-            scan_height = nz >= cos_h and float(np.mean(horizontal[f.members])) >= 0.5
-            if not (far_face or scan_height):
+            far_face = (
+                abs(float(f.normal[2])) <= sin_v and _robust_sigma(p, f) >= params.row_in_far_face_sigma_m
+            )
+            if not (far_face or _at_scanner_height(f, horizontal, params)):
                 taken[f.members] = True
         near = range_sigma <= params.max_row_sigma_m
         left = np.flatnonzero(~taken & near & horizontal)
