@@ -173,3 +173,5 @@ def test_bench_slam_reports_relative_pose_errors(tmp_path: Path) -> None:
     result = CliRunner().invoke(app, ["bench", "slam", str(log), "--no-memory"])
     assert result.exit_code == 0, result.output
     assert "SLAM consecutive" in result.output and "scans/s" in result.output
+    # The throughput is a second run's, the process's first one (loading the kernels) beside it.
+    assert "the process's first run" in result.output

@@ -128,11 +128,19 @@ def run_bench(
     stamps = np.array([s.stamp for s in data.scans])
     model = model or OdometryDriftModel()
     odometry = drifting_odometry(stamps, reference, model) if synthetic_odometry else data.odometry
+    # The process's first run also loads the compiled kernels from numba's cache (~0.7 s of CPU,
+    # once per process, whatever the log's length: a third of ACES's run); the throughput is that
+    # of the second run, the first one's CPU time reported beside it.
+    cpu_started = time.process_time()
+    first = run_slam(data.scans, odometry or None, data.lidar_mount, config)
+    first_cpu = time.process_time() - cpu_started
     started = time.perf_counter()
     cpu_started = time.process_time()
     result = run_slam(data.scans, odometry or None, data.lidar_mount, config)
     elapsed = time.perf_counter() - started
     cpu = time.process_time() - cpu_started
+    if not np.array_equal(first.poses, result.poses):
+        raise RoverscanError("the SLAM gave different poses in two runs on the same input")
     loops = loop_pairs(reference)
     lines = [
         f"{data.path}: {len(data.scans)} scans, {len(result.keyframe_scans)} keyframes, "
@@ -148,8 +156,10 @@ def run_bench(
             lines.append(_errors_line("odometry consecutive", odo, reference, consecutive_pairs(len(stamps))))
             lines.append(_errors_line("odometry loops", odo, reference, loops))
     lines.append(
-        f"  throughput {len(stamps) / cpu:.0f} scans/s of CPU time ({cpu:.1f} s), "
-        f"{len(stamps) / elapsed:.0f} scans/s of wall time ({elapsed:.1f} s)"
+        f"  throughput {len(stamps) / cpu:.0f} scans/s of CPU time ({cpu:.2f} s), "
+        f"{len(stamps) / elapsed:.0f} scans/s of wall time ({elapsed:.1f} s); the process's first run "
+        f"{len(stamps) / first_cpu:.0f} scans/s of CPU time ({first_cpu:.2f} s, with loading the compiled "
+        "kernels)"
     )
     if measure_memory:
         tracemalloc.start()
