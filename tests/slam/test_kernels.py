@@ -102,3 +102,28 @@ def test_translation_constraint_equals_the_eigenvalues_of_the_schur_complement()
     corridor = np.diag([0.0, 50.0, 0.0])  # nothing along x, nothing on the heading
     assert translation_constraint(corridor) == (0.0, 0.0)
     assert translation_constraint(np.zeros((3, 3))) == (0.0, 0.0)
+
+
+def test_deferred_probabilities_give_the_same_map_as_kept_ones() -> None:
+    """A rebuilt map's update (probabilities computed once at the end) and the front end's (kept in
+    step cell by cell) write the same log-odds; the probabilities agree to float32 rounding. The
+    fans' windows here are 0–7 cells wider than a multiple of 8 (the mask's padding)."""
+    config = SlamConfig()
+    scan = synthetic_scan(
+        room_segments(), static_pose(np.zeros(3)), 0.0, noise=0.003, rng=np.random.default_rng(5)
+    )
+    returns = scan_to_base(scan, np.zeros(3), 0.15, 12.0)
+    kept = new_map_levels(config, (0.0, 0.0))
+    deferred = new_map_levels(config, (0.0, 0.0))
+    for grid in deferred:
+        grid.defer_probability()
+    poses = [np.array([0.01 * k, -0.02 * k, 0.3 * k]) for k in range(9)]
+    for pose in poses:
+        for levels in (kept, deferred):
+            update_map(levels, pose, returns.points, returns.beam_order, returns.sample_count, np.zeros(3))
+    for grid in deferred:
+        grid.refresh_probability()
+    for a, b in zip(kept, deferred, strict=True):
+        np.testing.assert_array_equal(a.log_odds, b.log_odds)
+        np.testing.assert_allclose(a.probability, b.probability, atol=2e-6)
+        assert (a.log_odds < 0).sum() > 200 and (a.log_odds > 2.0).sum() > 20

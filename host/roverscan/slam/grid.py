@@ -210,13 +210,15 @@ class LogOddsGrid:
         r_lo: int,
         c_lo: int,
     ) -> None:
-        """Rasterise the fan polygon into ``mask`` (the window at r_lo, c_lo) and apply the free
-        and occupied cells (compiled path)."""
+        """Rasterise the fan polygon into ``mask`` (the window at r_lo, c_lo, its rows padded to a
+        multiple of 8 cells: ``kernels.fan_mask``) and apply the free and occupied cells (compiled
+        path)."""
         cv2.fillPoly(mask, [polygon], 1, lineType=cv2.LINE_8, shift=_POLY_SHIFT)
         kernels.update_cells(
             self.log_odds,
             self.probability,
             mask,
+            mask.view(np.uint64),
             int(r_lo),
             int(c_lo),
             cells,
@@ -241,7 +243,7 @@ class LogOddsGrid:
         if len(endpoints) == 0:
             return
         c_lo, r_lo, c_hi, r_hi = self._update_window(lower, upper)
-        mask = np.zeros(self.log_odds[r_lo:r_hi, c_lo:c_hi].shape, dtype=np.uint8)
+        mask = kernels.fan_mask(r_hi - r_lo, c_hi - c_lo)
         polygon, cells = kernels.fan_polygon(
             float(sensor_xy[0]),
             float(sensor_xy[1]),
@@ -275,8 +277,8 @@ class LogOddsGrid:
             upper = np.maximum(endpoints.max(axis=0), sensor_xy)
         c_lo, r_lo, c_hi, r_hi = self._update_window(lower, upper)
         window = self.log_odds[r_lo:r_hi, c_lo:c_hi]
-        mask = np.zeros(window.shape, dtype=np.uint8)
         if kernels.AVAILABLE:
+            mask = kernels.fan_mask(r_hi - r_lo, c_hi - c_lo)
             polygon, cells = kernels.fan_cells(
                 free_endpoints,
                 endpoints,
@@ -289,6 +291,7 @@ class LogOddsGrid:
             )
             self._apply_fan(mask, polygon, cells, r_lo, c_lo)
             return
+        mask = np.zeros(window.shape, dtype=np.uint8)
         outline = np.round((free_endpoints - self.origin) / res * (1 << _POLY_SHIFT)).astype(np.int32)
         outline -= np.array([c_lo, r_lo], dtype=np.int32) << _POLY_SHIFT
         # The polygon is in cell-corner coordinates; cv2 treats integer coordinates as pixel

@@ -169,6 +169,7 @@ def _update_cells(
     log_odds: NDArray[np.float32],
     probability: NDArray[np.float32],
     fan: NDArray[np.uint8],
+    fan_words: NDArray[np.uint64],
     row0: int,
     col0: int,
     hit_cells: NDArray[np.intp],
@@ -181,6 +182,10 @@ def _update_cells(
     every other cell of the rasterised free fan (``fan`` = 1, its window at row0, col0) gets
     ``log_odds_free``; clamped to ±limit, the probability kept in step (unless not
     ``probability_too``: a map being rebuilt computes its probabilities once at the end).
+
+    ``fan_words`` is ``fan`` seen as 64-bit words (its rows padded to a multiple of 8 cells,
+    :func:`fan_mask`): a fan fills a minority of its box (an ACES corridor's 25 m fan ~15 %), and
+    the eight cells of a zero word are passed over in one test.
 
     A free cell's probability follows from its old one without an exponential: with p = 1/(1+e^−l),
     p' = 1/(1+e^−(l+l_free)) = p / (p + (1 − p)·e^−l_free) (the exponentials were ~⅓ of the
@@ -195,30 +200,36 @@ def _update_cells(
         log_odds[r, c] = value
         if probability_too:
             probability[r, c] = 1.0 / (1.0 + math.exp(-value))
-    if not probability_too:
-        for i in range(fan.shape[0]):
-            fan_row = fan[i]
-            log_odds_row = log_odds[row0 + i]
-            for j in range(fan.shape[1]):
-                if fan_row[j] == 1:
-                    log_odds_row[col0 + j] = max(log_odds_row[col0 + j] + log_odds_free, -limit)
-        return
     shrink = math.exp(-log_odds_free)
     floor_probability = 1.0 / (1.0 + math.exp(limit))
     for i in range(fan.shape[0]):
         fan_row = fan[i]
+        words_row = fan_words[i]
         log_odds_row = log_odds[row0 + i]
         probability_row = probability[row0 + i]
-        for j in range(fan.shape[1]):
-            if fan_row[j] == 1:
+        for w in range(words_row.shape[0]):
+            if words_row[w] == 0:
+                continue
+            for j in range(8 * w, 8 * w + 8):
+                if fan_row[j] != 1:
+                    continue
                 value = log_odds_row[col0 + j] + log_odds_free
-                if value <= -limit:
+                if not probability_too:
+                    log_odds_row[col0 + j] = max(value, -limit)
+                elif value <= -limit:
                     log_odds_row[col0 + j] = -limit
                     probability_row[col0 + j] = floor_probability
                 else:
                     log_odds_row[col0 + j] = value
                     p = probability_row[col0 + j]
                     probability_row[col0 + j] = p / (p + (1.0 - p) * shrink)
+
+
+def fan_mask(rows: int, columns: int) -> NDArray[np.uint8]:
+    """A zeroed mask for a fan's window of ``rows`` × ``columns`` cells, its rows padded to a
+    multiple of 8 cells (never drawn: the fan lies within the window) so :func:`update_cells`
+    can read them eight at a time."""
+    return np.zeros((rows, (columns + 7) // 8 * 8), dtype=np.uint8)
 
 
 def _fan_polygon(
