@@ -11,6 +11,7 @@ from test_slam_matching import build_map
 from roverscan.slam import kernels
 from roverscan.slam.config import SlamConfig
 from roverscan.slam.deskew import scan_to_base, sensor_position
+from roverscan.slam.grid import LogOddsGrid
 from roverscan.slam.matcher import match_scan, translation_constraint
 from roverscan.slam.pipeline import fan_outline, new_map_levels, update_map
 from roverscan.slam.se2 import transform_points
@@ -127,3 +128,45 @@ def test_deferred_probabilities_give_the_same_map_as_kept_ones() -> None:
         np.testing.assert_array_equal(a.log_odds, b.log_odds)
         np.testing.assert_allclose(a.probability, b.probability, atol=2e-6)
         assert (a.log_odds < 0).sum() > 200 and (a.log_odds > 2.0).sum() > 20
+
+
+def test_a_pooled_level_holds_the_largest_of_the_fine_cells_it_covers(
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    """A rebuilt map's coarse levels are pooled from the finest (grid.LogOddsGrid.pooled_from):
+    each cell the largest log-odds of its 2 × 2 fine cells, its probability 1 / (1 + e^−l) of
+    that, on the fine lattice; compiled and numpy the same; the walls where a drawn level has them."""
+    config = SlamConfig()
+    scan = synthetic_scan(
+        room_segments(), static_pose(np.zeros(3)), 0.0, noise=0.003, rng=np.random.default_rng(6)
+    )
+    returns = scan_to_base(scan, np.zeros(3), 0.15, 12.0)
+    levels = new_map_levels(config, (0.0, 0.0))
+    for pose in (np.array([0.1, 0.0, 0.2]), np.array([1.2, 0.4, -0.5])):
+        update_map(levels, pose, returns.points, returns.beam_order, returns.sample_count, np.zeros(3))
+    grid = levels[0]
+    grid.log_odds = grid.log_odds[:-1, :-3].copy()  # odd sizes: the last coarse row and column half off
+    grid.probability = np.full_like(grid.log_odds, 0.5)
+    grid.refresh_probability()
+    coarse = LogOddsGrid.pooled_from(grid, margin_cells=4)
+    monkeypatch.setattr(kernels, "AVAILABLE", False)
+    reference = LogOddsGrid.pooled_from(grid, margin_cells=4)
+    monkeypatch.setattr(kernels, "AVAILABLE", True)
+    np.testing.assert_array_equal(coarse.log_odds, reference.log_odds)
+    np.testing.assert_array_equal(coarse.probability, reference.probability)
+    assert coarse.resolution == 2 * grid.resolution
+    np.testing.assert_allclose(coarse.origin, grid.origin - 4 * coarse.resolution)
+    rows, cols = grid.log_odds.shape
+    for r, c in ((100, 120), (rows // 2, cols // 2), (rows - 1, cols - 1), (37, 211)):
+        block = grid.log_odds[r - r % 2 : r - r % 2 + 2, c - c % 2 : c - c % 2 + 2]
+        expected = block.max() if block.size == 4 else max(block.max(), 0.0)
+        assert coarse.log_odds[4 + r // 2, 4 + c // 2] == expected
+    exact = 1.0 / (1.0 + np.exp(-coarse.log_odds.astype(np.float64)))
+    np.testing.assert_allclose(coarse.probability, exact, atol=1e-7)
+    # Every wall cell of the level drawn at that resolution is a wall of the pooled one.
+    drawn = levels[1]
+    walls = np.argwhere(drawn.log_odds > 2.0)
+    assert len(walls) > 20
+    centres = drawn.origin + (walls[:, ::-1] + 0.5) * drawn.resolution
+    cells = np.floor((centres - coarse.origin) / coarse.resolution).astype(int)
+    assert (coarse.log_odds[cells[:, 1], cells[:, 0]] > 2.0).mean() > 0.9

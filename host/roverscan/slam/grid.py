@@ -70,6 +70,18 @@ class OccupancyGrid:
         return path_pgm
 
 
+def _max_pool(fine: NDArray[np.float32], coarse: NDArray[np.float32], outside: float) -> None:
+    """coarse[r, c] = the largest of fine[2r : 2r + 2, 2c : 2c + 2] (``outside`` for cells past an
+    odd edge); ``coarse`` is ((rows + 1) // 2, (cols + 1) // 2)."""
+    if kernels.AVAILABLE:
+        kernels.max_pool(fine, coarse, outside)
+        return
+    rows, cols = fine.shape
+    padded = np.full((rows + rows % 2, cols + cols % 2), outside, dtype=fine.dtype)
+    padded[:rows, :cols] = fine
+    coarse[...] = padded.reshape(padded.shape[0] // 2, 2, padded.shape[1] // 2, 2).max(axis=(1, 3))
+
+
 def _probability(log_odds: NDArray[np.float32]) -> NDArray[np.float32]:
     """Occupancy probability 1 / (1 + e^−l) of log-odds l."""
     return (1.0 / (1.0 + np.exp(-log_odds))).astype(np.float32)
@@ -134,6 +146,37 @@ class LogOddsGrid:
         grown_probability[pad_lo[1] : pad_lo[1] + rows, pad_lo[0] : pad_lo[0] + cols] = self.probability
         self.probability = grown_probability
         self.origin = self.origin - pad_lo * res
+
+    @classmethod
+    def pooled_from(cls, fine: LogOddsGrid, margin_cells: int = 4) -> LogOddsGrid:
+        """A level twice as coarse made from ``fine`` (its probabilities refreshed) instead of
+        drawn: each cell the largest log-odds of the 2 × 2 fine cells it covers (cells off the fine
+        grid count as unknown), its probability likewise — the same number 1 / (1 + e^−l) gives,
+        as the probability rises with l — as Cartographer's precomputation grids take the
+        maximum of the finer cells. Its origin lies on the fine lattice, ``margin_cells`` coarse
+        cells outside the fine grid."""
+        if fine._probability_deferred or not fine._probability_exact:
+            raise ValueError("a level is pooled from a fine one whose probabilities are refreshed")
+        res = 2.0 * fine.resolution
+        rows, cols = fine.log_odds.shape
+        shape = ((rows + 1) // 2 + 2 * margin_cells, (cols + 1) // 2 + 2 * margin_cells)
+        grid = cls.__new__(cls)
+        grid.resolution = res
+        grid.origin = fine.origin - margin_cells * res
+        grid.log_odds = np.zeros(shape, dtype=np.float32)
+        grid.probability = np.full(shape, 0.5, dtype=np.float32)
+        grid.log_odds_free = fine.log_odds_free
+        grid.log_odds_occupied = fine.log_odds_occupied
+        grid.log_odds_limit = fine.log_odds_limit
+        inner = (
+            slice(margin_cells, margin_cells + (rows + 1) // 2),
+            slice(margin_cells, margin_cells + (cols + 1) // 2),
+        )
+        _max_pool(fine.log_odds, grid.log_odds[inner], 0.0)
+        _max_pool(fine.probability, grid.probability[inner], 0.5)
+        grid._probability_deferred = False
+        grid._probability_exact = True
+        return grid
 
     # --- reading (Kohlbrecher et al. 2011, eq. 1–3) ---
     def interpolate(self, points: FloatArray) -> tuple[FloatArray, FloatArray]:

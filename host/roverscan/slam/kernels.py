@@ -225,6 +225,28 @@ def _update_cells(
                     probability_row[col0 + j] = p / (p + (1.0 - p) * shrink)
 
 
+def _max_pool(fine: NDArray[np.float32], coarse: NDArray[np.float32], outside: float) -> None:
+    """grid._max_pool in one compiled loop: each coarse cell the largest of its 2 × 2 fine cells
+    (``outside`` for those past an odd edge)."""
+    rows, cols = fine.shape
+    for r in range(coarse.shape[0]):
+        r0 = 2 * r
+        for c in range(coarse.shape[1]):
+            c0 = 2 * c
+            best = fine[r0, c0]
+            if c0 + 1 < cols:
+                best = max(best, fine[r0, c0 + 1])
+            else:
+                best = max(best, outside)
+            if r0 + 1 < rows:
+                best = max(best, fine[r0 + 1, c0])
+                if c0 + 1 < cols:
+                    best = max(best, fine[r0 + 1, c0 + 1])
+            else:
+                best = max(best, outside)
+            coarse[r, c] = best
+
+
 def fan_mask(rows: int, columns: int) -> NDArray[np.uint8]:
     """A zeroed mask for a fan's window of ``rows`` × ``columns`` cells, its rows padded to a
     multiple of 8 cells (never drawn: the fan lies within the window) so :func:`update_cells`
@@ -856,6 +878,7 @@ if AVAILABLE:
     _wrap = njit(cache=True, nogil=True)(_wrap)
     _gauss_newton_level = njit(cache=True, nogil=True)(_gauss_newton_level)
     _update_cells = njit(cache=True, nogil=True)(_update_cells)
+    _max_pool = njit(cache=True, nogil=True)(_max_pool)
     _fan_outline = njit(cache=True, nogil=True)(_fan_outline)
     _scan_to_base = njit(cache=True, nogil=True)(_scan_to_base)
     _facing_returns = njit(cache=True, nogil=True)(_facing_returns)
@@ -872,6 +895,7 @@ if AVAILABLE:
     _cell_correlation = njit(cache=True, nogil=True)(_cell_correlation)
 hessian_kernel = _hessian
 update_cells = _update_cells
+max_pool = _max_pool
 fan_outline = _fan_outline
 scan_to_base = _scan_to_base
 facing_returns = _facing_returns

@@ -638,20 +638,24 @@ def rebuilt_map(
     """The map made again from the keyframes at their optimised poses (where the path passed a
     place several times, only the newest keyframe there: ``KeyframeGraph.map_keyframes``)."""
     poses = keyframes.graph.poses
-    levels = new_map_levels(config, (float(poses[0, 0]), float(poses[0, 1])))
+    # Only the finest level is drawn; each coarser one is pooled from the one below it (the
+    # largest log-odds of the four cells it covers): drawing them cost ~30 % of a rebuild.
+    finest = new_map_levels(config.model_copy(update={"levels": 1}), (float(poses[0, 0]), float(poses[0, 1])))
     drawn = keyframes.map_keyframes()
     # Grown once to hold every drawn return (grown scan by scan, the grids were copied several
     # times per rebuild: ~40 % of a rebuild's time on the ACES log); the box from the corners of
     # each keyframe's own box of returns (KeyframeGraph.map_box), so no return is moved twice.
     lower, upper = keyframes.map_box(drawn)
-    for grid in levels:
-        grid.ensure_contains(lower, upper, margin_m=4 * grid.resolution)
-        grid.defer_probability()  # computed once at the end
+    grid = finest[0]
+    grid.ensure_contains(lower, upper, margin_m=4 * grid.resolution)
+    grid.defer_probability()  # computed once at the end
     for k in drawn:
         beam_order, sample_count = beams[k]
-        update_map(levels, poses[k], keyframes.points[k], beam_order, sample_count, mount)
-    for grid in levels:
-        grid.refresh_probability()
+        update_map(finest, poses[k], keyframes.points[k], beam_order, sample_count, mount)
+    grid.refresh_probability()
+    levels = [grid]
+    while len(levels) < config.levels:
+        levels.append(LogOddsGrid.pooled_from(levels[-1]))
     return levels
 
 
