@@ -9,15 +9,21 @@ from types import SimpleNamespace
 import numpy as np
 
 from roverscan.slam.config import SlamConfig
-from roverscan.slam.se2 import PoseTrack, compose
+from roverscan.slam.se2 import PoseTrack, compose, inverse
+from roverscan.team.graph import MapRelation
 from roverscan.team.joint_graph import (
     MATCH_CORRELATION_M,
+    MIN_PAIR_EDGES,
+    PLACEMENT_MAX_SIGMA,
     TRAJECTORY_SIGMA_SCALE,
     MatchEdge,
+    RoverChain,
     _independent_shares,
     _motion_information,
+    _relation_edge,
     _sighting_information,
     _standstill_turns,
+    placement_departures,
     position_only,
     trajectory_fit,
     well_constrained,
@@ -141,3 +147,61 @@ def test_a_short_survey_keeps_enough_keyframes_tried_for_scan_matches() -> None:
     for count in (3, 12, 14, 17, 30):
         tried = len(range(0, count, _match_stride(count)))
         assert tried >= min(count, SCAN_MATCH_MIN_TRIED)
+
+
+def _straight_chain(rover_id: str, start: int, placement: np.ndarray, count: int = 5) -> RoverChain:
+    """A rover driving 1.2 m along x in its map frame, placed at ``placement``: its nodes' stamps,
+    graph indices and placed poses (every node a keyframe)."""
+    local = np.column_stack([np.linspace(0.0, 1.2, count), np.zeros(count), np.zeros(count)])
+    nodes = np.arange(start, start + count)
+    return RoverChain(rover_id, np.arange(count, dtype=float), nodes, compose(placement, local), [], nodes)
+
+
+def test_a_turn_far_beyond_the_placement_on_a_few_matches_keeps_the_placement() -> None:
+    relation_pose = np.array([0.05, 0.2, math.pi])
+    covariance = np.diag([0.1**2, 0.1**2, math.radians(1.0) ** 2])  # a grid registration's σ
+    relation = MapRelation("r1", "r2", relation_pose, covariance, "map_registration", "low")
+    placements = {"r1": np.zeros(3), "r2": relation_pose}
+    chains = {"r1": _straight_chain("r1", 0, placements["r1"]), "r2": _straight_chain("r2", 5, relation_pose)}
+    # The graph turned r2 by 24° about its first pose (0.5 m at its far end), r1 left where it was.
+    turned = {
+        "r1": chains["r1"].initial,
+        "r2": compose(
+            relation_pose, compose(np.array([0.0, 0.0, math.radians(24.0)]), inverse(relation_pose))
+        ),
+    }
+    turned["r2"] = compose(turned["r2"], chains["r2"].initial)
+    (thin,) = placement_departures([relation], placements, chains, turned, {"r1-r2": 4}).values()
+    assert thin.sigma > 20.0 and math.isclose(math.degrees(thin.change[2]), 24.0, abs_tol=1e-6)
+    assert thin.refused and "placement is kept" in thin.reason()
+    # The same turn backed by many inter-rover edges (a meeting's sightings, wall lines) is the graph's.
+    (backed,) = placement_departures(
+        [relation], placements, chains, turned, {"r1-r2": MIN_PAIR_EDGES}
+    ).values()
+    assert not backed.refused
+    # A correction within the relation's own uncertainty is kept whatever the evidence.
+    nudged = {
+        "r1": chains["r1"].initial,
+        "r2": compose(np.array([0.03, -0.02, math.radians(0.5)]), chains["r2"].initial),
+    }
+    (small,) = placement_departures([relation], placements, chains, nudged, {"r1-r2": 4}).values()
+    assert small.sigma < PLACEMENT_MAX_SIGMA and not small.refused
+
+
+def test_a_relation_becomes_an_edge_between_the_rovers_first_poses() -> None:
+    relation_pose = np.array([2.0, -1.0, math.radians(30.0)])
+    covariance = np.diag([0.02**2, 0.03**2, math.radians(0.5) ** 2])
+    relation = MapRelation("r1", "r2", relation_pose, covariance, "map_registration", "low")
+    first_a, first_b = np.array([0.3, 0.1, 0.2]), np.array([0.0, 0.0, 0.0])
+
+    def rover(first: np.ndarray) -> SimpleNamespace:
+        return SimpleNamespace(slam=SimpleNamespace(pose_at=lambda t: np.repeat(first[None], len(t), axis=0)))
+
+    a, b = _straight_chain("r1", 0, np.zeros(3)), _straight_chain("r2", 5, relation_pose)
+    z, information = _relation_edge(relation, rover(first_a), rover(first_b), a, b)
+    # B's first pose placed by the relation, seen from A's first pose.
+    np.testing.assert_allclose(compose(first_a, z), compose(relation_pose, first_b), atol=1e-12)
+    # B's first pose is its map frame's origin: the relation's covariance, turned into A's first pose.
+    c, s = math.cos(first_a[2]), math.sin(first_a[2])
+    turn = np.array([[c, s, 0.0], [-s, c, 0.0], [0.0, 0.0, 1.0]])
+    np.testing.assert_allclose(np.linalg.inv(information), turn @ covariance @ turn.T, rtol=1e-6, atol=1e-14)

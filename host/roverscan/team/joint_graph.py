@@ -59,6 +59,7 @@ from roverscan.team.wall_lines import KeyframeView, find_wall_lines, line_sighti
 if TYPE_CHECKING:
     from roverscan.cloud.build import Cloud
     from roverscan.process import RoverMap
+    from roverscan.team.graph import MapRelation
     from roverscan.team.merge import PairMeeting
 
 PoseAt = Callable[[FloatArray], FloatArray]
@@ -126,6 +127,15 @@ WALL_LINES = True
 REGAUGE = True
 # Observation instants closer than this to an existing node share it.
 NODE_MERGE_S = 1e-3
+# The graph may move a pair's maps relative to each other by at most this many standard deviations
+# of the relation they were placed with (Mahalanobis, x, y, yaw) unless it holds at least
+# ``MIN_PAIR_EDGES`` inter-rover edges between them (sightings, UWB bins, scan matches, sightings
+# of the straight walls both saw); beyond that the placement is kept (``placement_departures``).
+# A 1.5 m two-rover corridor drive of a dozen keyframes, matched at every fourth keyframe, had four
+# matches and no other tie; the graph turned one rover 24° (0.5 m at its far end) against a grid
+# registration of σ 1°.
+PLACEMENT_MAX_SIGMA = 5.0
+MIN_PAIR_EDGES = 20
 
 
 @dataclass
@@ -155,6 +165,44 @@ class RoverChain:
         return int(self.nodes[k])
 
 
+@dataclass(frozen=True)
+class Departure:
+    """How far the graph moved rover ``b``'s map from where its relation to ``a`` placed it: the
+    change of the relation (x, y, yaw) and its Mahalanobis distance under the relation's covariance,
+    with the inter-rover edges between the two that the graph held."""
+
+    a: str
+    b: str
+    method: str
+    change: FloatArray
+    sigma: float
+    edges: int
+
+    @property
+    def refused(self) -> bool:
+        """Far beyond the relation's own uncertainty on thin inter-rover evidence."""
+        return self.sigma > PLACEMENT_MAX_SIGMA and self.edges < MIN_PAIR_EDGES
+
+    def reason(self) -> str:
+        return (
+            f"the joint graph moved {self.b}'s map {math.hypot(self.change[0], self.change[1]):.2f} m and "
+            f"{math.degrees(self.change[2]):+.1f}° from its placement ({self.sigma:.1f} σ of the "
+            f"{self.method} relation) on {self.edges} inter-rover edge(s): the rigid placement is kept"
+        )
+
+    def entry(self) -> dict[str, Any]:
+        return {
+            "change": {
+                "x_m": round(float(self.change[0]), 4),
+                "y_m": round(float(self.change[1]), 4),
+                "yaw_deg": round(math.degrees(float(self.change[2])), 3),
+            },
+            "sigma": round(self.sigma, 2),
+            "inter_rover_edges": self.edges,
+            "kept": not self.refused,
+        }
+
+
 @dataclass
 class JointGraph:
     """The optimised team graph: each placed rover's corrected trajectory in the survey frame."""
@@ -169,6 +217,10 @@ class JointGraph:
     final_cost: float
     _pose_at: dict[str, PoseAt] = field(default_factory=dict, repr=False)
     wall_lines: int = 0  # straight walls held as line nodes
+    # Per relation of the placement ("a-b"): how far the graph moved it (``placement_departures``).
+    departures: dict[str, Departure] = field(default_factory=dict)
+    # Why the graph's solution was refused and the rigid placement kept ("" when it was used).
+    fallback: str = ""
     # Clouds built again from the corrected trajectories (survey frame), by rover.
     rebuilt_clouds: dict[str, Cloud] = field(default_factory=dict, repr=False)
 
@@ -209,6 +261,8 @@ class JointGraph:
             "iterations": self.iterations,
             "cost": {"initial": round(self.initial_cost, 2), "final": round(self.final_cost, 2)},
             "largest_correction_m": {r: round(self.largest_correction_m(r), 4) for r in self.chains},
+            "placement_departures": {pair: d.entry() for pair, d in self.departures.items()},
+            **({"fallback": self.fallback} if self.fallback else {}),
         }
 
 
@@ -395,8 +449,15 @@ def optimise_team(
     placements: dict[str, FloatArray],
     meetings: Sequence[PairMeeting],
     reference: str,
+    relations: Sequence[MapRelation] = (),
 ) -> JointGraph:
-    """Build and optimise the joint graph of every placed rover (module docstring)."""
+    """Build and optimise the joint graph of every placed rover (module docstring).
+
+    ``relations`` are the pair relations the rovers were placed with: a relation that is not a
+    meeting (a grid-to-grid registration) has no sightings in the graph, so it enters as an edge
+    between the two rovers' first nodes with its own covariance (``_relation_edge``); and every
+    relation is the yardstick of ``placement_departures``, which keeps the placement when the
+    graph moved a pair far beyond it on thin inter-rover evidence."""
     config = SlamConfig()
     placed = [m for m in rover_maps if m.rover_id in placements]
     by_id = {m.rover_id: m for m in placed}
@@ -416,7 +477,7 @@ def optimise_team(
 
     graph = PoseGraph()
     chains: dict[str, RoverChain] = {}
-    counts = {"trajectory": 0, "sighting": 0, "uwb": 0, "scan_match": 0, "wall_line": 0}
+    counts = {"trajectory": 0, "relation": 0, "sighting": 0, "uwb": 0, "scan_match": 0, "wall_line": 0}
     kinds: list[str] = []
     for rover in placed:
         keyframes = keyframe_scans(rover)
@@ -439,6 +500,14 @@ def optimise_team(
         chains[rover.rover_id] = RoverChain(rover.rover_id, node_stamps, nodes, initial, keyframes, key_nodes)
     graph.anchor(int(chains[reference].nodes[0]))
     poses = graph.poses
+    pair_edges: dict[str, int] = {}
+    for relation in relations:
+        if relation.method == "meeting" or relation.a not in chains or relation.b not in chains:
+            continue
+        a, b = chains[relation.a], chains[relation.b]
+        z, information = _relation_edge(relation, by_id[relation.a], by_id[relation.b], a, b)
+        graph.add_edge(int(a.nodes[0]), int(b.nodes[0]), z, information)
+        kinds.append("relation")
 
     for meeting, uwb in zip(used, uwb_by_meeting, strict=True):
         a, b = chains[meeting.a], chains[meeting.b]
@@ -452,6 +521,7 @@ def optimise_team(
                 z = np.array([row[1] * math.cos(row[2]), row[1] * math.sin(row[2]), 0.0])
                 graph.add_edge(i, j, z, info, robust=True)
                 kinds.append("sighting")
+                _count(pair_edges, meeting.a, meeting.b)
         ant_a = by_id[meeting.a].config.uwb.antenna
         ant_b = by_id[meeting.b].config.uwb.antenna
         dz = ant_a.z_m - ant_b.z_m
@@ -470,6 +540,7 @@ def optimise_team(
             z = np.array([*(rel[:2] + (measured - planar) * u), 0.0])
             graph.add_edge(i, j, z, info, robust=True)
             kinds.append("uwb")
+            _count(pair_edges, meeting.a, meeting.b)
 
     scan_matches: dict[str, int] = {}
     settings = LoopSearchSettings(window_m=config.loop_window_m, window_rad=config.loop_window_rad)
@@ -484,8 +555,9 @@ def optimise_team(
                 graph.add_edge(edge.i, edge.j, edge.z, information * share, robust=True)
             kinds += ["scan_match"] * len(edges)
             scan_matches[f"{a_id}-{b_id}"] = len(edges)
+            _count(pair_edges, a_id, b_id, len(edges))
 
-    line_count = _add_wall_lines(graph, placed, chains, poses, kinds) if WALL_LINES else 0
+    line_count = _add_wall_lines(graph, placed, chains, poses, kinds, pair_edges) if WALL_LINES else 0
 
     optimised, report = graph.optimize_with_report(max_iterations=30)
     for kind in kinds:
@@ -499,6 +571,11 @@ def optimise_team(
     corrected = {r: optimised[c.nodes] for r, c in chains.items()}
     if REGAUGE:
         corrected = _reference_gauge(by_id[reference], placements[reference], chains[reference], corrected)
+    departures = placement_departures(relations, placements, chains, corrected, pair_edges)
+    refused = {pair: d for pair, d in departures.items() if d.refused}
+    if refused:
+        # The placement is kept: every rover's nodes where the rigid placement put them.
+        corrected = {r: c.initial.copy() for r, c in chains.items()}
     pose_at = {r: _corrected_pose_at(by_id[r], placements[r], c, corrected[r]) for r, c in chains.items()}
     return JointGraph(
         chains,
@@ -511,7 +588,74 @@ def optimise_team(
         report.final_cost,
         pose_at,
         wall_lines=line_count,
+        departures=departures,
+        fallback="; ".join(f"{pair}: {d.reason()}" for pair, d in refused.items()),
     )
+
+
+def _count(pair_edges: dict[str, int], a: str, b: str, n: int = 1) -> None:
+    """Count ``n`` inter-rover edges between ``a`` and ``b`` (either order)."""
+    key = f"{a}-{b}" if a < b else f"{b}-{a}"
+    pair_edges[key] = pair_edges.get(key, 0) + n
+
+
+def _relation_edge(
+    relation: MapRelation, a_map: RoverMap, b_map: RoverMap, a: RoverChain, b: RoverChain
+) -> tuple[FloatArray, FloatArray]:
+    """A relation (B's map frame in A's, with covariance) as an edge from A's first node to B's:
+    B's first SLAM pose placed by the relation, seen from A's first, with the relation's covariance
+    carried there to first order."""
+    s_a = a_map.slam.pose_at(a.stamps[:1])[0]
+    s_b = b_map.slam.pose_at(b.stamps[:1])[0]
+    pose = np.asarray(relation.pose, dtype=np.float64)
+    z = relative(s_a, compose(pose, s_b))
+    c, s = math.cos(pose[2]), math.sin(pose[2])
+    # B's first pose in A's map frame: T ⊕ s_b; its derivative by T's (x, y, yaw).
+    lever = np.array([-s * s_b[0] - c * s_b[1], c * s_b[0] - s * s_b[1]])
+    to_b = np.eye(3)
+    to_b[:2, 2] = lever
+    ca, sa = math.cos(s_a[2]), math.sin(s_a[2])
+    to_a = np.array([[ca, sa, 0.0], [-sa, ca, 0.0], [0.0, 0.0, 1.0]])  # into A's first pose's frame
+    jacobian = to_a @ to_b
+    covariance = jacobian @ np.asarray(relation.covariance, dtype=np.float64) @ jacobian.T
+    return z, np.linalg.inv(covariance + 1e-12 * np.eye(3))
+
+
+def placement_departures(
+    relations: Sequence[MapRelation],
+    placements: dict[str, FloatArray],
+    chains: dict[str, RoverChain],
+    corrected: dict[str, FloatArray],
+    pair_edges: dict[str, int],
+) -> dict[str, Departure]:
+    """Per relation the rovers were placed with: how far the solved graph moved B's map from where
+    the relation put it, relative to A's (each rover's keyframe nodes laid rigidly onto their
+    corrected poses, ``trajectory_fit``), in the relation's standard deviations. A short survey's
+    graph may hold only a handful of inter-rover edges (a few scan matches along a corridor, each
+    free along it); with those alone the graph can turn a rover far from a relation that knew better,
+    and ``Departure.refused`` says when the placement is kept instead."""
+    out: dict[str, Departure] = {}
+    for relation in relations:
+        if relation.a not in chains or relation.b not in chains:
+            continue
+        frames = []
+        for rover in (relation.a, relation.b):
+            chain = chains[rover]
+            k = np.searchsorted(chain.nodes, chain.keyframe_nodes)
+            if len(k) == 0:
+                k = np.arange(len(chain.nodes))
+            fit = trajectory_fit(chain.initial[k], corrected[rover][k])
+            frames.append(compose(fit, placements[rover]))
+        moved = compose(inverse(frames[0]), frames[1])
+        change = moved - np.asarray(relation.pose, dtype=np.float64)
+        change[2] = math.remainder(float(change[2]), 2 * math.pi)
+        covariance = np.asarray(relation.covariance, dtype=np.float64) + 1e-12 * np.eye(3)
+        sigma = math.sqrt(max(float(change @ np.linalg.solve(covariance, change)), 0.0))
+        key = f"{relation.a}-{relation.b}" if relation.a < relation.b else f"{relation.b}-{relation.a}"
+        out[f"{relation.a}-{relation.b}"] = Departure(
+            relation.a, relation.b, relation.method, change, sigma, pair_edges.get(key, 0)
+        )
+    return out
 
 
 def _reference_gauge(
@@ -535,9 +679,11 @@ def _add_wall_lines(
     chains: dict[str, RoverChain],
     poses: FloatArray,
     kinds: list[str],
+    pair_edges: dict[str, int],
 ) -> int:
     """The long straight walls of the placed rovers' keyframes as line nodes, and every keyframe's
-    sighting of one as an edge (``wall_lines``); returns how many lines were added."""
+    sighting of one as an edge (``wall_lines``); returns how many lines were added. A line seen by
+    two rovers ties them: both rovers' sightings of it count in ``pair_edges``."""
     views: dict[str, list[KeyframeView]] = {}
     for rover in placed:
         chain = chains[rover.rover_id]
@@ -555,12 +701,19 @@ def _add_wall_lines(
     if not lines:
         return 0
     line_nodes = [graph.add_node(line.pose) for line in lines]
+    seen: list[dict[str, int]] = [{} for _ in lines]  # per line: rover → sightings
     for rover in placed:
         sigma = rover.config.horizontal_lidar.spec.range_sigma
         for sighting in line_sightings(lines, views[rover.rover_id], poses, sigma):
             node = line_nodes[sighting.line]
             graph.add_edge(node, sighting.node, sighting.z, sighting.information, robust=True)
             kinds.append("wall_line")
+            seen[sighting.line][rover.rover_id] = seen[sighting.line].get(rover.rover_id, 0) + 1
+    for by_rover in seen:
+        ids = sorted(by_rover)
+        for x, a_id in enumerate(ids):
+            for b_id in ids[x + 1 :]:
+                _count(pair_edges, a_id, b_id, by_rover[a_id] + by_rover[b_id])
     return len(lines)
 
 

@@ -325,7 +325,9 @@ def combine_team(rover_maps: list[RoverMap]) -> SurveyMap:
     placements = merge.placement.placements
     grid = None
     if len(placements) > 1:
-        joint = optimise_team(rover_maps, placements, merge.meetings, reference.rover_id)
+        joint = optimise_team(
+            rover_maps, placements, merge.meetings, reference.rover_id, merge.placement.used
+        )
         merge.joint = joint
         for meeting in merge.meetings:
             if meeting.a in joint.chains and meeting.b in joint.chains:
