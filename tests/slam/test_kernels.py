@@ -170,3 +170,30 @@ def test_a_pooled_level_holds_the_largest_of_the_fine_cells_it_covers(
     centres = drawn.origin + (walls[:, ::-1] + 0.5) * drawn.resolution
     cells = np.floor((centres - coarse.origin) / coarse.resolution).astype(int)
     assert (coarse.log_odds[cells[:, 1], cells[:, 0]] > 2.0).mean() > 0.9
+
+
+def test_all_levels_fans_at_once_equal_each_level_alone() -> None:
+    """LogOddsGrid.update_fans (every level's polygon from one compiled call) writes the same map
+    as each level's update_fan, also where the grids grow."""
+    config = SlamConfig()
+    scan = synthetic_scan(
+        room_segments(), static_pose(np.zeros(3)), 0.0, noise=0.003, rng=np.random.default_rng(7)
+    )
+    returns = scan_to_base(scan, np.zeros(3), 0.15, 12.0)
+    together = new_map_levels(config, (0.0, 0.0))
+    alone = new_map_levels(config, (0.0, 0.0))
+    mount = np.array([0.1, 0.05, 0.1])
+    for pose in (np.array([0.2, 0.1, 0.05]), np.array([6.5, -4.0, 2.0]), np.array([-12.0, 9.0, -2.5])):
+        endpoints = transform_points(pose, returns.points)
+        sensor = sensor_position(pose, mount)
+        lower, upper = kernels.box_around(endpoints, sensor)
+        LogOddsGrid.update_fans(
+            together, sensor, endpoints, returns.beam_order, returns.sample_count, lower, upper
+        )
+        for grid in alone:
+            grid.update_fan(sensor, endpoints, returns.beam_order, returns.sample_count, lower, upper)
+    for a, b in zip(together, alone, strict=True):
+        np.testing.assert_array_equal(a.origin, b.origin)
+        np.testing.assert_array_equal(a.log_odds, b.log_odds)
+        np.testing.assert_array_equal(a.probability, b.probability)
+        assert (a.log_odds > 2.0).sum() > 20

@@ -303,6 +303,39 @@ class LogOddsGrid:
         )
         self._apply_fan(mask, polygon, cells, r_lo, c_lo)
 
+    @staticmethod
+    def update_fans(
+        levels: list[LogOddsGrid],
+        sensor_xy: FloatArray,
+        endpoints: FloatArray,
+        beam_order: NDArray[np.intp],
+        sample_count: int,
+        lower: FloatArray,
+        upper: FloatArray,
+    ) -> None:
+        """:meth:`update_fan` of every level in ``levels``, their polygons and return cells made in
+        one compiled call (``kernels.fan_polygons``: the beams' geometry once for all levels) —
+        the same maps (compiled path only)."""
+        if len(endpoints) == 0 or not levels:
+            return
+        windows = [grid._update_window(lower, upper) for grid in levels]  # may grow the grids
+        resolutions = np.array([grid.resolution for grid in levels])
+        origins = np.array([grid.origin for grid in levels], dtype=np.float64)
+        corners = np.array([(w[0], w[1]) for w in windows], dtype=np.int64)
+        polygons, cells = kernels.fan_polygons(
+            float(sensor_xy[0]),
+            float(sensor_xy[1]),
+            endpoints,
+            beam_order,
+            sample_count,
+            resolutions,
+            origins,
+            corners,
+            _POLY_SHIFT,
+        )
+        for k, (grid, (c_lo, r_lo, c_hi, r_hi)) in enumerate(zip(levels, windows, strict=True)):
+            grid._apply_fan(kernels.fan_mask(r_hi - r_lo, c_hi - c_lo), polygons[k], cells[k], r_lo, c_lo)
+
     def update(self, sensor_xy: FloatArray, endpoints: FloatArray, free_endpoints: FloatArray) -> None:
         """Hector's map update: cells the beams crossed become freer, the end cells more occupied.
 

@@ -274,6 +274,73 @@ def _fan_polygon(
     return _fan_cells(outline, endpoints, origin_x, origin_y, resolution, col0, row0, shift)
 
 
+def _fan_polygons(
+    sensor_x: float,
+    sensor_y: float,
+    endpoints: FloatArray,
+    beam_order: NDArray[np.intp],
+    sample_count: int,
+    resolutions: FloatArray,
+    origins: FloatArray,
+    corners: NDArray[np.int64],
+    shift: int,
+) -> tuple[NDArray[np.int32], NDArray[np.intp]]:
+    """_fan_polygon for every map level at once (level k: cells of ``resolutions[k]``, its grid's
+    origin ``origins[k]``, its window's first column and row ``corners[k]``, each return pulled
+    back by one of its cells): the beams' directions and incidences, which do not depend on the
+    level, are computed once. The same numbers as _fan_polygon level by level; polygons (L, M, 1,
+    2) and the returns' cells (L, N, 2)."""
+    count = endpoints.shape[0]
+    levels = resolutions.shape[0]
+    beam_x = np.empty(count)
+    beam_y = np.empty(count)
+    incidence = np.empty(count)
+    half_length = np.empty(count)
+    for i in range(count):
+        ox = endpoints[i, 0] - sensor_x
+        oy = endpoints[i, 1] - sensor_y
+        length = max(math.hypot(ox, oy), 1e-9)
+        bx = ox / length
+        by = oy / length
+        sin_incidence = 1.0
+        if count >= 3:
+            a = max(i - 1, 0) if i < count - 1 else count - 2
+            b = min(i + 1, count - 1) if i > 0 else 1
+            tx = endpoints[b, 0] - endpoints[a, 0]
+            ty = endpoints[b, 1] - endpoints[a, 1]
+            norm = max(math.hypot(tx, ty), 1e-9)
+            sin_incidence = abs(bx * ty - by * tx) / norm
+        beam_x[i] = bx
+        beam_y[i] = by
+        incidence[i] = max(sin_incidence, 0.1)
+        half_length[i] = 0.5 * length
+    polygons = np.empty((levels, sample_count + 1, 1, 2), dtype=np.int32)
+    cells = np.empty((levels, count, 2), dtype=np.intp)
+    outline = np.empty((sample_count + 1, 2))
+    for level in range(levels):
+        resolution = resolutions[level]
+        for i in range(sample_count + 1):
+            outline[i, 0] = sensor_x
+            outline[i, 1] = sensor_y
+        for i in range(count):
+            pull_back = min(resolution / incidence[i], half_length[i])
+            outline[beam_order[i] + 1, 0] = endpoints[i, 0] - beam_x[i] * pull_back
+            outline[beam_order[i] + 1, 1] = endpoints[i, 1] - beam_y[i] * pull_back
+        polygon, level_cells = _fan_cells(
+            outline,
+            endpoints,
+            origins[level, 0],
+            origins[level, 1],
+            resolution,
+            corners[level, 0],
+            corners[level, 1],
+            shift,
+        )
+        polygons[level] = polygon
+        cells[level] = level_cells
+    return polygons, cells
+
+
 def _box_around(points: FloatArray, centre: FloatArray) -> tuple[FloatArray, FloatArray]:
     """The smallest box (lower corner, upper corner) holding the points (N, 2) and ``centre``."""
     lower = centre.copy()
@@ -886,6 +953,7 @@ if AVAILABLE:
     _box_around = njit(cache=True, nogil=True)(_box_around)
     _fan_cells = njit(cache=True, nogil=True)(_fan_cells)
     _fan_polygon = njit(cache=True, nogil=True)(_fan_polygon)
+    _fan_polygons = njit(cache=True, nogil=True)(_fan_polygons)
     _nearest_in_cells = njit(cache=True, nogil=True)(_nearest_in_cells)
     _point_to_line_normal_equations = njit(cache=True, nogil=True)(_point_to_line_normal_equations)
     _refine_point_to_line = njit(cache=True, nogil=True)(_refine_point_to_line)
@@ -903,6 +971,7 @@ deskew_by_velocity = _deskew_by_velocity
 box_around = _box_around
 fan_cells = _fan_cells
 fan_polygon = _fan_polygon
+fan_polygons = _fan_polygons
 gauss_newton_level = _gauss_newton_level
 nearest_in_cells = _nearest_in_cells
 point_to_line_normal_equations = _point_to_line_normal_equations

@@ -619,10 +619,9 @@ def update_map(
     endpoints = transform_points(pose, points)
     sensor_xy = sensor_position(pose, mount)
     if kernels.AVAILABLE and len(endpoints):
-        # The box once for all levels, each level's outline, polygon and cells in one call.
+        # The box once for all levels, every level's polygon and cells in one call (update_fans).
         lower, upper = kernels.box_around(endpoints, sensor_xy)
-        for grid in levels:
-            grid.update_fan(sensor_xy, endpoints, beam_order, sample_count, lower, upper)
+        LogOddsGrid.update_fans(levels, sensor_xy, endpoints, beam_order, sample_count, lower, upper)
         return
     for grid in levels:
         outline = fan_outline(sensor_xy, endpoints, beam_order, sample_count, grid.resolution)
