@@ -96,3 +96,37 @@ def test_a_far_wall_tilted_by_its_noise_is_measured_along_the_family_direction()
     assert length is not None and abs(length - 8.0) < 0.005
     # ... where each centroid's distance to the other plane, tilted, is 2.6 cm short.
     assert abs(plane_distance(planes[0], far) - 8.0) > 0.02
+
+
+def test_an_outer_wall_as_rough_as_its_own_range_noise_bounds_the_survey() -> None:
+    # A building 19.2 m across with a 2.4 m corridor in its middle (y = 8.4 … 10.8): the corridor
+    # walls were measured from 1.2 m (rms 6 mm), the outer walls only from 6–8 m through doors
+    # (rms 4 cm, their points' datasheet σ 7 cm). The rover's path enters the rooms on both sides.
+    def with_points(plane: Plane, first: int) -> Plane:
+        plane.inliers = np.arange(first, first + len(plane.inliers))
+        return plane
+
+    corridor_a = with_points(wall(None, 8.4, 90_000, 0.006, 50.0), 0)
+    corridor_b = with_points(wall(None, 10.8, 90_000, 0.006, 50.0), 90_000)
+    outer_a = with_points(wall(None, 0.0, 8000, 0.04, 45.0), 180_000)
+    outer_b = with_points(wall(None, 19.2, 7000, 0.04, 45.0), 188_000)
+    # A "wall" strung through a sill and reveals measured from near: rough, its points precise.
+    reveals = with_points(wall(None, -0.3, 3000, 0.03, 2.0), 195_000)
+    ends = [
+        with_points(wall(x, None, 3000, 0.004, 19.2), 198_000 + 3000 * k) for k, x in enumerate((0.0, 55.0))
+    ]
+    sigma = np.full(204_000, 0.0005)
+    sigma[180_000:195_000] = 0.07
+    planes = [corridor_a, corridor_b, outer_a, outer_b, reveals, *ends]
+    for plane in planes:
+        plane.centroid = plane.centroid.copy()
+        plane.centroid[0] = 27.5 if abs(plane.normal[1]) > 0.5 else plane.centroid[0]
+    path = np.column_stack([np.linspace(1.0, 54.0, 200), 9.6 + 7.0 * np.sin(np.linspace(0, 20, 200))])
+    segmentation = Segmentation(planes, np.zeros(0, dtype=np.int64))
+    dims = measure_space(segmentation, path_xy=path, point_sigma=sigma)
+    width = dims.value("width")
+    assert width is not None and abs(width - 19.2) < 1e-6
+    # Judged only against the corridor walls' rms (2 × 6 mm + 5 mm), the outer walls are dropped
+    # and the corridor walls do not bound the path.
+    without = measure_space(segmentation, path_xy=path)
+    assert without.value("width") is None and "beyond the outermost wall planes" in without.missing["width"]

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from roverscan.segment.walls import WallParams, _find_openings
+from roverscan.segment.walls import Opening, WallParams, _find_openings, _refine_with_reveals
 
 SPACING = 0.045  # vertical scan lines along the wall at 0.25 m/s and 5.5 Hz
 
@@ -64,3 +64,60 @@ def test_door_jambs_are_the_rows_innermost_returns_when_the_source_is_known() ->
         # Without the row, the jambs come from the vertical lines: within a line spacing.
         (by_lines,) = _find_openings(u[~row], z[~row], float(u.min()), 0.0, 3.0, WallParams(), row[~row])
         assert abs(by_lines.width_m - 0.9) <= 2 * SPACING
+
+
+def test_the_row_is_followed_into_the_box_while_it_carries_on_without_a_gap() -> None:
+    # The vertical lines stop 8 cm short of the jamb (the rover turned into the doorway there):
+    # the opening's box begins at the last line, and only the row's precise returns, 2 cm apart,
+    # reach the corner at 2.0 m. Returns from behind the door that fall into the wall's band
+    # (seen from 3 m, not precise) carry the row on into the opening and are not followed.
+    rng = np.random.default_rng(5)
+    u, z, row = wall_with_door(0.0, rng)
+    gap = ~row & (u > 1.92) & (u < 2.0)
+    u, z, row = u[~gap], z[~gap], row[~gap]
+    behind = np.arange(2.01, 2.09, 0.02)
+    u = np.concatenate([u, behind])
+    z = np.concatenate([z, np.full(len(behind), 0.245)])
+    precise = np.concatenate([np.ones(len(row), bool), np.zeros(len(behind), bool)])
+    row = np.concatenate([row, np.ones(len(behind), bool)])
+    (door,) = _find_openings(u, z, float(u.min()), 0.0, 3.0, WallParams(), row, precise)
+    assert abs(door.u_start_m - 2.0) < 1e-9 and abs(door.u_end_m - 2.9) < 1e-9
+    # Without the precise flags the returns from behind are taken as the row's end.
+    (taken,) = _find_openings(u, z, float(u.min()), 0.0, 3.0, WallParams(), row)
+    assert taken.u_start_m > 2.02
+    # Followed for one cell only (as before), the row ends 5 cm short of the corner.
+    (short,) = _find_openings(u, z, float(u.min()), 0.0, 3.0, WallParams(row_reach_m=0.05), row, precise)
+    assert short.u_start_m < 1.96
+
+
+def test_a_jamb_face_is_placed_by_its_precise_returns() -> None:
+    # Inside the wall near the door's start jamb (u = 2.0): three precise returns of the jamb face
+    # at 4–12 cm depth, and 14 returns of the room behind, seen through the door from 3 m (σ 3 cm),
+    # which happen to pile up within 2 cm at u = 1.965.
+    rng = np.random.default_rng(2)
+    face_u, face_depth = np.full(3, 2.0), np.array([0.05, 0.09, 0.12])
+    noise_u = np.concatenate([1.96 + 0.01 * rng.random(10), 1.9 + 0.2 * rng.random(4)])
+    noise_depth = 0.05 + 0.1 * rng.random(len(noise_u))
+    u = np.concatenate([face_u, noise_u])
+    depth = np.concatenate([face_depth, noise_depth])
+    z = np.full(len(u), 0.245)
+    precise = np.concatenate([np.ones(3, bool), np.zeros(len(noise_u), bool)])
+
+    def start_jamb(precise_flags: np.ndarray | None) -> float:
+        door = [Opening("door", 1.98, 2.9, 0.0, 2.1)]
+        _refine_with_reveals(door, u, depth, z, WallParams(), precise_flags)
+        return door[0].u_start_m
+
+    assert abs(start_jamb(precise) - 2.0) < 1e-9
+    assert abs(start_jamb(None) - 2.0) > 0.02  # the pile of far returns taken for the face
+
+
+def test_a_jamb_face_seen_on_two_passes_is_placed_between_them() -> None:
+    # Two passes of the rover, their maps 2.5 cm apart along the wall at this door: each shows the
+    # jamb face in three precise returns; the face is the median of both, not one pass's.
+    u = np.concatenate([np.full(3, 2.0), np.full(3, 2.025)])
+    depth = np.tile([0.05, 0.09, 0.12], 2)
+    z = np.full(len(u), 0.245)
+    door = [Opening("door", 1.99, 2.9, 0.0, 2.1)]
+    _refine_with_reveals(door, u, depth, z, WallParams(), np.ones(len(u), bool))
+    assert abs(door[0].u_start_m - 2.0125) < 1e-9

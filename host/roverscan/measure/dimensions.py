@@ -77,6 +77,11 @@ class MeasureParams:
     # its band, a wall is as thick as the range noise.
     max_wall_rms_factor: float = 2.0
     wall_rms_allowance_m: float = 0.005
+    # With the cloud's range σ per point, a wall is also rough enough to bound the space when its
+    # rms is within this many times the rms of its own points' datasheet σ (plus the allowance):
+    # an outer wall seen only from 6–8 m through doors is as rough as 1 % of that range, while a
+    # plane gathered from a sill and reveals is rough although its points were measured precisely.
+    max_wall_rms_noise_factor: float = 1.0
 
 
 @dataclass
@@ -110,33 +115,51 @@ def wall_pair_distance(a: Plane, b: Plane, direction: np.ndarray, max_own_tilt_d
     return distance_along(a, b, direction)
 
 
-def _supported_walls(walls: list[Plane], params: MeasureParams) -> list[Plane]:
+def _range_noise(wall: Plane, point_sigma: np.ndarray | None) -> float:
+    """The rms of the datasheet range σ of a wall's points (0 without the cloud's σ)."""
+    if point_sigma is None or not len(wall.inliers):
+        return 0.0
+    return float(np.sqrt(np.mean(np.square(point_sigma[wall.inliers]))))
+
+
+def _max_rms(wall: Plane, best: Plane, params: MeasureParams, point_sigma: np.ndarray | None) -> float:
+    """How rough a wall may be and still bound the space (``MeasureParams``)."""
+    relative = params.max_wall_rms_factor * best.rms_m
+    noise = params.max_wall_rms_noise_factor * _range_noise(wall, point_sigma)
+    return max(relative, noise) + params.wall_rms_allowance_m
+
+
+def _supported_walls(
+    walls: list[Plane], params: MeasureParams, point_sigma: np.ndarray | None = None
+) -> list[Plane]:
     if not walls:
         return []
     best = max(walls, key=lambda w: len(w.inliers))
     limit = max(params.min_wall_points, params.min_wall_support_fraction * len(best.inliers))
-    max_rms = params.max_wall_rms_factor * best.rms_m + params.wall_rms_allowance_m
     return [
         w
         for w in walls
         if len(w.inliers) >= limit
-        and w.rms_m <= max_rms
+        and w.rms_m <= _max_rms(w, best, params, point_sigma)
         and w.size_m[0] >= params.min_wall_length_m
         and w.size_m[1] >= params.min_wall_height_m
     ]
 
 
-def _row_walls(walls: list[Plane], best: list[Plane], params: MeasureParams) -> list[Plane]:
+def _row_walls(
+    walls: list[Plane], best: list[Plane], params: MeasureParams, point_sigma: np.ndarray | None = None
+) -> list[Plane]:
     """Plumb planes through horizontal-lidar rows that may bound the survey: long enough, and no
     rougher than a bounding wall may be (``_supported_walls``' rms rule)."""
     if not best:
         return []
     reference = max(best, key=lambda w: len(w.inliers))
-    max_rms = params.max_wall_rms_factor * reference.rms_m + params.wall_rms_allowance_m
     return [
         w
         for w in walls
-        if w.horizontal_row and w.size_m[0] >= params.min_wall_length_m and w.rms_m <= max_rms
+        if w.horizontal_row
+        and w.size_m[0] >= params.min_wall_length_m
+        and w.rms_m <= _max_rms(w, reference, params, point_sigma)
     ]
 
 
@@ -243,13 +266,18 @@ def _pair_method(lo: Plane, hi: Plane, direction: np.ndarray) -> str:
 
 
 def measure_space(
-    segmentation: Segmentation, params: MeasureParams | None = None, path_xy: np.ndarray | None = None
+    segmentation: Segmentation,
+    params: MeasureParams | None = None,
+    path_xy: np.ndarray | None = None,
+    point_sigma: np.ndarray | None = None,
 ) -> Measurements:
     """Length, width and height of the segmented space; ``missing`` says why any is absent.
 
     With the rover's path (``path_xy`` (N, 2), map frame), a pair of outermost walls that the path
     runs beyond does not bound the survey (its end walls were seen by the horizontal lidar alone,
-    one row of points, never a plane) and is not reported as the space's extent.
+    one row of points, never a plane) and is not reported as the space's extent. ``point_sigma``
+    (the cloud's datasheet range σ per point, ``Cloud.range_sigma_m``) lets a wall as rough as
+    its own points' range noise bound the space (``MeasureParams.max_wall_rms_noise_factor``).
     """
     params = params or MeasureParams()
     found: list[Measurement] = []
@@ -269,8 +297,9 @@ def measure_space(
         missing["height"] = segmentation.reason or "floor or ceiling plane not found"
 
     all_walls = segmentation.of_kind(PlaneKind.WALL)
-    walls = _supported_walls(all_walls, params)
-    rows = _row_walls(all_walls, walls, params)
+    sigma = None if point_sigma is None else np.asarray(point_sigma, dtype=np.float64)
+    walls = _supported_walls(all_walls, params, sigma)
+    rows = _row_walls(all_walls, walls, params, sigma)
     if len(walls) < 2:
         reason = f"{len(walls)} wall plane(s) with enough support, two opposing ones are needed"
         missing.update(length=reason, width=reason)

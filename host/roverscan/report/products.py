@@ -112,10 +112,14 @@ def write_survey_products(
     with timer.run("measure"):
         # Every placed rover's path in the survey frame: the walls that bound the survey enclose it.
         paths = [t[:, :2] for t in survey.trajectories.values()] or [trajectory[:, :2]]
-        overall = measure_space(segmentation, path_xy=np.vstack(paths))
+        overall = measure_space(segmentation, path_xy=np.vstack(paths), point_sigma=cloud.range_sigma_m)
         is_free = grid_free_test(grid.probabilities, grid.resolution, grid.origin)
         walls = (
-            wall_segments(points, segmentation, is_free=is_free, source=cloud.source) if len(points) else []
+            wall_segments(
+                points, segmentation, is_free=is_free, source=cloud.source, range_sigma=cloud.range_sigma_m
+            )
+            if len(points)
+            else []
         )
         spaces = find_spaces(grid.probabilities, grid.resolution, grid.origin, trajectory[:, :2])
         space_dims = measure_spaces(spaces, segmentation, walls)

@@ -63,6 +63,15 @@ class WallParams:
     # ... and at least this many: a door passed once at 1.3 m shows each jamb face to the
     # horizontal lidar in 5–10 precise returns (new building, true poses: 10 required lost them).
     jamb_min_points: int = 5
+    # With the cloud's range σ, only returns measured this precisely count towards a jamb face:
+    # the horizontal lidar sweeps a door's jamb face from near (σ 0.5 mm), while the room behind
+    # the door, seen through it from 2–4 m (σ 2–4 cm), piles up by chance in some 2 cm window.
+    jamb_max_sigma_m: float = 0.005
+    jamb_min_precise_points: int = 3  # a door passed once at 1.3 m: 3-5 precise returns per face
+    jamb_precise_window_m: float = 0.04
+    row_reach_m: float = 0.15  # the row's returns are followed this far into the opening's box ...
+    row_max_gap_m: float = 0.03  # ... while consecutive returns are no further apart than this
+    jamb_precise_min_share: float = 0.3
 
 
 @dataclass
@@ -190,6 +199,8 @@ def _jamb(
     fallback: float,
     through_u: FloatArray | None = None,
     row_u: FloatArray | None = None,
+    row_edge: float | None = None,
+    row_max_gap: float = 1.0,
 ) -> float:
     """The jamb's position along the wall from the wall points beside it.
 
@@ -207,7 +218,14 @@ def _jamb(
         return fallback
     if row_u is not None:
         if row_u.size >= 3:
-            return float(row_u.max() if inward > 0 else row_u.min())
+            r = np.sort(row_u * inward)
+            if row_edge is not None:
+                # Follow the row from the wall into the box while it carries on without a gap.
+                start = np.searchsorted(r, row_edge * inward, side="right")
+                gaps = np.flatnonzero(np.diff(r[max(start - 1, 0) :]) > row_max_gap)
+                if start > 0 and gaps.size:
+                    r = r[: max(start - 1, 0) + gaps[0] + 1]
+            return float(r[-1] * inward)
     else:
         rows = np.round(z / 0.01).astype(np.int64)  # the row is level within millimetres
         values, counts = np.unique(rows, return_counts=True)
@@ -235,9 +253,12 @@ def _find_openings(
     z1: float,
     p: WallParams,
     row: NDArray[np.bool_] | None = None,
+    precise: NDArray[np.bool_] | None = None,
 ) -> list[Opening]:
     """Openings of one segment from its points' wall coordinates (z above the floor at z0);
-    ``row`` marks the horizontal lidar's points, when known."""
+    ``row`` marks the horizontal lidar's points, when known, and ``precise`` those measured from
+    near (the row beside a jamb is; returns from behind the opening that fall into the wall's band
+    are not)."""
     from scipy import ndimage
 
     cell = p.cell_m
@@ -290,10 +311,16 @@ def _find_openings(
         )
         row_left = row_right = None
         if row is not None:
-            row_left = u[band & row & (u < lo_u + cell) & (u > lo_u - 0.5)]
-            row_right = u[band & row & (u > hi_u - cell) & (u < hi_u + 0.5)]
-        u_start = _jamb(u[left], z[left], +1.0, lo_u, u[off_band & (u > lo_u - cell)], row_left)
-        u_end = _jamb(u[right], z[right], -1.0, hi_u, u[off_band & (u < hi_u + cell)], row_right)
+            if precise is not None:
+                row = row & precise
+            row_left = u[band & row & (u < lo_u + p.row_reach_m) & (u > lo_u - 0.5)]
+            row_right = u[band & row & (u > hi_u - p.row_reach_m) & (u < hi_u + 0.5)]
+        u_start = _jamb(
+            u[left], z[left], +1.0, lo_u, u[off_band & (u > lo_u - cell)], row_left, lo_u, p.row_max_gap_m
+        )
+        u_end = _jamb(
+            u[right], z[right], -1.0, hi_u, u[off_band & (u < hi_u + cell)], row_right, hi_u, p.row_max_gap_m
+        )
         between = (u > u_start + p.jamb_margin_m) & (u < u_end - p.jamb_margin_m)
         above = z[between & (z - z0 >= top - cell)] - z0
         head = float(above.min()) if above.size else top
@@ -306,7 +333,7 @@ def _find_openings(
     return openings
 
 
-def _jamb_face(u: FloatArray, p: WallParams) -> float | None:
+def _jamb_face(u: FloatArray, p: WallParams, precise: bool = False) -> float | None:
     """Where a door's jamb face lies along the wall, from the points inside the wall near it.
 
     The jamb face is perpendicular to the wall: its points pile up at one u, within the range
@@ -315,20 +342,27 @@ def _jamb_face(u: FloatArray, p: WallParams) -> float | None:
     The face is the median of the densest ``jamb_window_m`` of points when that window holds
     at least ``jamb_min_share`` of them (and ``jamb_min_points``); otherwise None: no face seen.
     """
-    if u.size < p.jamb_min_points:
+    least = p.jamb_min_precise_points if precise else p.jamb_min_points
+    share = p.jamb_precise_min_share if precise else p.jamb_min_share
+    if u.size < least:
         return None
     s = np.sort(u)
-    half = 0.5 * p.jamb_window_m
-    counts = np.searchsorted(s, s + half, side="right") - np.searchsorted(s, s - half, side="left")
+    width = p.jamb_precise_window_m if precise else p.jamb_window_m
+    ends = np.searchsorted(s, s + width, side="right")
+    counts = ends - np.arange(s.size)  # the points in [s_i, s_i + width]
     densest = int(np.argmax(counts))
-    if counts[densest] < max(p.jamb_min_points, p.jamb_min_share * u.size):
+    if counts[densest] < max(least, share * u.size):
         return None
-    centre = s[densest]
-    return float(np.median(s[np.abs(s - centre) <= half]))
+    return float(np.median(s[densest : ends[densest]]))
 
 
 def _refine_with_reveals(
-    openings: list[Opening], u: FloatArray, depth: FloatArray, z: FloatArray, p: WallParams
+    openings: list[Opening],
+    u: FloatArray,
+    depth: FloatArray,
+    z: FloatArray,
+    p: WallParams,
+    precise: NDArray[np.bool_] | None = None,
 ) -> None:
     """Heads and sills from the opening's own horizontal surfaces, where the lidars saw them.
 
@@ -336,7 +370,8 @@ def _refine_with_reveals(
     inside the wall's thickness near this face. The lintel's underside and the sill's top span
     the thickness; the median height of their points is the head (sill), unbiased, where the
     lowest face point above the opening lies below the head by the range noise (the extreme of
-    many noisy samples: 3 to 5 cm on the corridor's windows).
+    many noisy samples: 3 to 5 cm on the corridor's windows). ``precise`` marks the points whose
+    range σ is within ``jamb_max_sigma_m``; only they can place a door's jamb face.
     """
     for opening in openings:
         across = (u > opening.u_start_m + p.jamb_margin_m) & (u < opening.u_end_m - p.jamb_margin_m)
@@ -347,9 +382,11 @@ def _refine_with_reveals(
         if opening.kind == "door":
             # The jambs' faces, swept by the horizontal lidar through the door.
             low = (depth > p.reveal_min_depth_m) & (z > 0.05) & (z < opening.head_m - p.jamb_margin_m)
+            if precise is not None:
+                low &= precise
             for side in ("start", "end"):
                 edge = opening.u_start_m if side == "start" else opening.u_end_m
-                face = _jamb_face(u[low & (np.abs(u - edge) < p.reveal_search_m)], p)
+                face = _jamb_face(u[low & (np.abs(u - edge) < p.reveal_search_m)], p, precise is not None)
                 if face is not None:
                     if side == "start":
                         opening.u_start_m = face
@@ -404,13 +441,15 @@ def wall_segments(
     params: WallParams | None = None,
     is_free: FreeTest | None = None,
     source: NDArray[np.uint8] | None = None,
+    range_sigma: FloatArray | None = None,
 ) -> list[WallSegment]:
     """The bounded wall faces of a segmentation, with their openings and thickness; see the module text.
 
     ``is_free(xy (N, 2)) -> (N,) bool`` says which map positions the 2D map saw free
     (``grid_free_test``); it tells each face's observed side. ``source`` (the cloud's
     ``PointSource`` per point) tells the horizontal lidar's row, whose innermost point beside an
-    opening is its jamb.
+    opening is its jamb. ``range_sigma`` (the cloud's datasheet range σ per point) keeps a door's
+    jamb face to the precise returns.
     """
     p = params or WallParams()
     pts = np.asarray(points, dtype=np.float64)
@@ -424,6 +463,9 @@ def wall_segments(
             continue
         members = pts[plane.inliers]
         member_row = None if source is None else np.asarray(source)[plane.inliers] == PointSource.HORIZONTAL
+        member_precise = (
+            None if range_sigma is None else np.asarray(range_sigma)[plane.inliers] <= p.jamb_max_sigma_m
+        )
         normal = plane.normal.copy()
         u_axis = np.cross(UP, normal)
         u_axis /= np.linalg.norm(u_axis)
@@ -459,12 +501,16 @@ def wall_segments(
             seg_u_axis = np.cross(UP, seen_normal)
             seg_u = su * sign  # u along the observed-side axis
             row = None if member_row is None else member_row[in_run]
-            openings = _find_openings(seg_u, sz, float(seg_u.min()), z0, z1, p, row)
+            precise_run = None if member_precise is None else member_precise[in_run]
+            openings = _find_openings(seg_u, sz, float(seg_u.min()), z0, z1, p, row, precise_run)
             if openings:
                 depth = plane.offset_m * sign - pts @ seen_normal
                 near = (depth > 0.0) & (depth < p.max_thickness_m)
                 near &= np.abs(pts @ seg_u_axis - 0.5 * (seg_u.min() + seg_u.max())) < 0.5 * (u_max - u_min)
-                _refine_with_reveals(openings, pts[near] @ seg_u_axis, depth[near], pts[near, 2] - z0, p)
+                precise = None if range_sigma is None else np.asarray(range_sigma)[near] <= p.jamb_max_sigma_m
+                _refine_with_reveals(
+                    openings, pts[near] @ seg_u_axis, depth[near], pts[near, 2] - z0, p, precise
+                )
             segments.append(
                 WallSegment(
                     plane_index=index,
