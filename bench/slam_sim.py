@@ -2,7 +2,9 @@
 
 Prints, per world and seed, the SLAM's ATE (rms after rigid alignment against the true path at the
 scan stamps) with the pose-graph back end, without it (front end only), and of the wheel odometry,
-plus the loop closures found and the throughput (scans per second of CPU time). The SLAM's ATE is
+plus the loop closures found and the throughput (scans per second of CPU time; the first run is
+preceded by an untimed one, so no row counts the process's start-up — numba loading the compiled
+kernels, ~0.3–0.7 s once, as ``roverscan bench slam`` times a second run). The SLAM's ATE is
 also split into its along-track and cross-track parts (rms of the aligned position error along and
 across the true heading): along-track error is position lost along a corridor's axis (wheel slip
 where nothing faces the travel), cross-track error is mostly heading error carried forward.
@@ -136,10 +138,14 @@ def main() -> None:
         f"{'world':<22}{'seed':>5}{'scans':>7}{'SLAM':>9}{'front end':>11}"
         f"{'odometry':>10}{'loops':>7}{'scans/s':>9}{'along':>8}{'cross':>8}"
     )
+    warmed = False
     for world_name in args.worlds.split(","):
         for seed in (int(s) for s in args.seeds.split(",")):
             streams, path = simulated(world_name, seed)
             scans, odometry = streams.horizontal_scans, streams.odometry
+            if not warmed:  # the process's first run also loads the compiled kernels: not timed
+                run_slam(scans, odometry, rover.horizontal_lidar.mount, SlamConfig())
+                warmed = True
             started = time.process_time()
             result = run_slam(scans, odometry, rover.horizontal_lidar.mount, SlamConfig())
             rate = len(scans) / (time.process_time() - started)
