@@ -9,9 +9,11 @@ report.json, against the trajectories aligned to the truth): the transform relat
 wholes through the jointly corrected trajectories, and the corrected trajectories' relation at the
 meeting (also with each rover's own SLAM drift taken out: what the meeting itself measured).
 The wall RMSE takes each placed rover's cloud into the world through the
-reference rover's trajectory alignment (and, "alone", each rover's cloud through its own alignment:
-the single-rover floor the merge starts from) and measures every point between 0.3 m and 2.5 m height
-that lies within 15 cm of a true wall face (pillars, other rovers and furniture are left out).
+reference rover's trajectory alignment — the least-squares fit of its SLAM positions onto its true
+path, as the report's wall quality and the ATE take it (and, "alone", each rover's cloud through
+its own alignment: the single-rover floor the merge starts from) and measures every point between
+0.3 m and 2.5 m height that lies within 15 cm of a true wall face (pillars, other rovers and
+furniture are left out).
 In a corridor it also prints the merged length between the end walls (each end seen by its own
 rover). Merging's cost is CPU time (``time.process_time``) against that of the per-rover mapping
 (SLAM and clouds) of the same run.
@@ -30,10 +32,11 @@ import numpy as np
 from roverscan.config.team import default_team
 from roverscan.process import RoverMap, StageTimer, combine_rovers, map_rover
 from roverscan.progress import silent
+from roverscan.scoring import survey_to_world
 from roverscan.session.reader import SessionReader
 from roverscan.sim.world import World, load_world, wall_slabs
 from roverscan.slam.se2 import compose
-from roverscan.team.scoring import score_merge, world_from_map
+from roverscan.team.scoring import score_merge
 
 
 def wall_face_distance(world: World, xy: np.ndarray) -> np.ndarray:
@@ -48,13 +51,23 @@ def wall_face_distance(world: World, xy: np.ndarray) -> np.ndarray:
     return best
 
 
+def survey_world_pose(reference: RoverMap, truth) -> np.ndarray:  # type: ignore[no-untyped-def]
+    """The survey frame (the reference rover's map frame) in the world as the report's wall quality
+    and the ATE take it: the least-squares fit of the reference's SLAM positions onto its true path
+    (``roverscan.scoring.survey_to_world``), as (x, y, yaw)."""
+    rotation, translation = survey_to_world(
+        reference.slam.stamps, reference.slam.poses, truth.paths[reference.rover_id]
+    )
+    return np.array([translation[0], translation[1], math.atan2(rotation[1, 0], rotation[0, 0])])
+
+
 def wall_rmse(
     world: World, maps: list[RoverMap], placements: dict[str, np.ndarray], truth, joint=None
 ) -> dict[str, float]:
     """Per placed rover: RMSE (m) of its wall points to the true wall faces, in the world frame
     (the cloud rebuilt from the joint graph's corrected trajectory when there is one)."""
     reference = maps[0]
-    world_pose = world_from_map(reference.slam, truth.paths[reference.rover_id])
+    world_pose = survey_world_pose(reference, truth)
     out = {}
     for m in maps:
         if m.rover_id not in placements:
@@ -79,7 +92,7 @@ def end_wall_length_error(world: World, maps: list[RoverMap], survey, truth) -> 
     length = max(d.value_m for d in world.dimensions if d.name == "length")
     joint = survey.merge.joint if survey.merge is not None else None
     reference = maps[0]
-    world_pose = world_from_map(reference.slam, truth.paths[reference.rover_id])
+    world_pose = survey_world_pose(reference, truth)
 
     def end_x(m: RoverMap, face_x: float) -> float:
         rebuilt = joint.rebuilt_clouds.get(m.rover_id) if joint is not None else None

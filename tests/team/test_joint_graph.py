@@ -205,3 +205,26 @@ def test_a_relation_becomes_an_edge_between_the_rovers_first_poses() -> None:
     c, s = math.cos(first_a[2]), math.sin(first_a[2])
     turn = np.array([[c, s, 0.0], [-s, c, 0.0], [0.0, 0.0, 1.0]])
     np.testing.assert_allclose(np.linalg.inv(information), turn @ covariance @ turn.T, rtol=1e-6, atol=1e-14)
+
+
+def test_position_fit_lays_positions_onto_positions_and_refuses_a_rover_in_place() -> None:
+    from roverscan.team.joint_graph import position_fit
+
+    x = np.linspace(0.0, 25.0, 60)
+    # A route with a slight bow (its headings differ from the chord's direction along it).
+    poses = np.column_stack([x, 0.002 * (x - 12.5) ** 2, 0.004 * (x - 12.5)])
+    motion = np.array([3.0, -1.0, math.radians(-20.0)])
+    fit = position_fit(poses, compose(motion, poses))
+    assert fit is not None
+    np.testing.assert_allclose(fit, motion, atol=1e-9)
+    # Headings turned by 0.1° along a bow and positions unchanged: the positions' fit stays put,
+    # where the headings' mean would turn the map by the mean difference.
+    turned = poses.copy()
+    turned[:, 2] += math.radians(0.1)
+    fit = position_fit(poses, turned)
+    assert fit is not None and np.allclose(fit, 0.0, atol=1e-12)
+    assert math.isclose(trajectory_fit(poses, turned)[2], math.radians(0.1), rel_tol=1e-9)
+    # A rover waiting in place: the rotation is not defined by its positions.
+    still = np.zeros((30, 3))
+    still[:, :2] = np.random.default_rng(1).normal(0.0, 0.01, size=(30, 2))
+    assert position_fit(still, still) is None

@@ -323,29 +323,41 @@ class _SparsePattern:
         offsets = np.arange(3)
         size = 3 * free_count
         self.size = size
-        rows: list[NDArray[np.intp]] = []
-        cols: list[NDArray[np.intp]] = []
+        # The pattern is made of 3×3 blocks, one per pair of free nodes that share an edge and one
+        # on the diagonal of every free node: the distinct blocks are found among the edges' four
+        # blocks (sorting a ninth of the entries that sorting every entry took) and each expands
+        # to its nine entries. Column-major order of the distinct entries is the compressed-column
+        # layout: within block column c, column 3c + k holds the rows 3r + m of its blocks r in
+        # ascending order.
         self.block_keep: dict[tuple[int, int], NDArray[np.bool_]] = {}
+        block_keys: list[NDArray[np.intp]] = []
         for p, q in ((0, 0), (0, 1), (1, 0), (1, 1)):
             keep = free[ends[p]] & free[ends[q]]
             self.block_keep[(p, q)] = keep
-            r0 = 3 * column[ends[p][keep]]
-            c0 = 3 * column[ends[q][keep]]
-            rows.append((r0[:, None, None] + offsets[None, :, None] + 0 * offsets[None, None, :]).ravel())
-            cols.append((c0[:, None, None] + 0 * offsets[None, :, None] + offsets[None, None, :]).ravel())
-        # Every diagonal entry is in the pattern (the damping needs it even without an edge).
-        rows.append(np.arange(size))
-        cols.append(np.arange(size))
-        row = np.concatenate(rows)
-        col = np.concatenate(cols)
-        # Column-major order of the distinct entries is the compressed-column layout.
-        entries, self.slot = np.unique(col * size + row, return_inverse=True)
-        self.slot = self.slot.ravel()
-        self.indices = (entries % size).astype(np.int32)
-        entry_cols = entries // size
-        self.indptr = np.searchsorted(entry_cols, np.arange(size + 1)).astype(np.int32)
-        self.diagonal = np.flatnonzero(self.indices == entry_cols)
-        self.entry_count = len(entries)
+            block_keys.append(column[ends[q][keep]] * free_count + column[ends[p][keep]])
+        block_keys.append(np.arange(free_count) * (free_count + 1))
+        blocks, block_of = np.unique(np.concatenate(block_keys), return_inverse=True)
+        block_of = block_of.ravel()
+        block_row = blocks % free_count
+        block_col = blocks // free_count
+        per_column = np.bincount(block_col, minlength=free_count)
+        first_block = np.concatenate([[0], np.cumsum(per_column)[:-1]])
+        self.indptr = np.concatenate([[0], np.cumsum(np.repeat(3 * per_column, 3))]).astype(np.int32)
+        # slots[b, m, k]: the entry of row m, column k of block b.
+        local = 3 * (np.arange(len(blocks)) - first_block[block_col])
+        slots = (
+            self.indptr[:-1][3 * block_col[:, None, None] + offsets[None, None, :]]
+            + local[:, None, None]
+            + offsets[None, :, None]
+        ).astype(np.int64)
+        self.entry_count = int(self.indptr[-1])
+        self.indices = np.empty(self.entry_count, dtype=np.int32)
+        self.indices[slots] = (3 * block_row[:, None, None] + offsets[None, :, None]).astype(np.int32)
+        diagonal_blocks = block_of[len(block_of) - free_count :]
+        self.diagonal = slots[diagonal_blocks][:, offsets, offsets].ravel()
+        # Every edge's blocks in the order of block_keep, then the diagonal (the numpy sum).
+        edge_blocks = block_of[: len(block_of) - free_count]
+        self.slot = np.concatenate([slots[edge_blocks].ravel(), self.diagonal])
         self.gradient_index = [
             ((3 * column[ends[p][free[ends[p]]]])[:, None] + offsets[None, :]).ravel() for p in (0, 1)
         ]
@@ -356,8 +368,8 @@ class _SparsePattern:
         start = 0
         for (p, q), keep in self.block_keep.items():
             kept = np.flatnonzero(keep)
-            self.edge_slots[kept, p, q] = self.slot[start : start + 9 * len(kept)].reshape(-1, 3, 3)
-            start += 9 * len(kept)
+            self.edge_slots[kept, p, q] = slots[edge_blocks[start : start + len(kept)]]
+            start += len(kept)
         self.gradient_slots = np.full((len(edge_i), 2, 3), -1, dtype=np.int64)
         for p in (0, 1):
             kept = np.flatnonzero(self.gradient_keep[p])

@@ -125,6 +125,10 @@ WALL_LINES = True
 # After solving, the survey is laid back onto the reference rover's own trajectory as a whole
 # (``_reference_gauge``) instead of staying pinned at its first pose.
 REGAUGE = True
+# The survey is laid back onto the reference rover's SLAM positions (least squares) rather than its
+# headings (``trajectory_fit``) when they spread this far (m, rms about their mean).
+GAUGE_BY_POSITIONS = True
+GAUGE_MIN_SPREAD_M = 1.0
 # Observation instants closer than this to an existing node share it.
 NODE_MERGE_S = 1e-3
 # The graph may move a pair's maps relative to each other by at most this many standard deviations
@@ -669,8 +673,28 @@ def _reference_gauge(
     stamps = reference.slam.stamps
     correction = PoseTrack(chain.stamps, compose(corrected[reference.rover_id], inverse(chain.initial)))
     placed = compose(placement, reference.slam.pose_at(stamps))
-    gauge = trajectory_fit(compose(correction.at(stamps), placed), placed)
+    moved = compose(correction.at(stamps), placed)
+    gauge = position_fit(moved, placed) if GAUGE_BY_POSITIONS else None
+    if gauge is None:
+        gauge = trajectory_fit(moved, placed)
     return {r: compose(gauge, poses) for r, poses in corrected.items()}
+
+
+def position_fit(poses: FloatArray, onto: FloatArray) -> FloatArray | None:
+    """The rigid motion (x, y, yaw) that lays the positions of ``poses`` onto those of ``onto``
+    in the least-squares sense (Umeyama, SE(2)), or None when the positions span less than
+    ``GAUGE_MIN_SPREAD_M`` (a rover waiting in place: the rotation is not defined by them)."""
+    a, b = poses[:, :2], onto[:, :2]
+    mean_a, mean_b = a.mean(axis=0), b.mean(axis=0)
+    da, db = a - mean_a, b - mean_b
+    if math.sqrt(float(np.mean(np.sum(da * da, axis=1)))) < GAUGE_MIN_SPREAD_M:
+        return None
+    cross = float(np.sum(da[:, 0] * db[:, 1] - da[:, 1] * db[:, 0]))
+    dot = float(np.sum(da * db))
+    yaw = math.atan2(cross, dot)
+    c, s = math.cos(yaw), math.sin(yaw)
+    offset = mean_b - np.array([[c, -s], [s, c]]) @ mean_a
+    return np.array([offset[0], offset[1], yaw])
 
 
 def _add_wall_lines(

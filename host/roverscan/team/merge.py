@@ -320,7 +320,7 @@ def combine_team(rover_maps: list[RoverMap]) -> SurveyMap:
 
     reference = rover_maps[0]
     if len(rover_maps) == 1:
-        return SurveyMap(reference.rover_id, rover_maps, {reference.rover_id: np.zeros(3)}, reference.cloud)
+        return _single_rover(reference)
     merge = merge_team(rover_maps)
     placements = merge.placement.placements
     grid = None
@@ -356,6 +356,33 @@ def combine_team(rover_maps: list[RoverMap]) -> SurveyMap:
         merge=merge,
         grid=grid,
         trajectories=trajectories,
+    )
+
+
+# Whether a rover surveying alone has its trajectory corrected by a one-rover joint graph (its
+# trajectory and its sightings of long straight walls) before the products.
+SINGLE_ROVER_JOINT_GRAPH = False
+
+
+def _single_rover(rover: RoverMap) -> SurveyMap:
+    """The survey of one rover: its own map, or (``SINGLE_ROVER_JOINT_GRAPH``) its cloud moved by a
+    joint graph of its trajectory and the long straight walls it saw."""
+    from roverscan.process import SurveyMap
+
+    placements = {rover.rover_id: np.zeros(3)}
+    if not SINGLE_ROVER_JOINT_GRAPH:
+        return SurveyMap(rover.rover_id, [rover], placements, rover.cloud)
+    joint = optimise_team([rover], placements, [], rover.rover_id)
+    cloud = rebuilt_cloud(rover, joint, placements[rover.rover_id])
+    merge = TeamMerge([], [], TeamPlacement(rover.rover_id, placements, [], {}), {}, joint)
+    return SurveyMap(
+        rover.rover_id,
+        [rover],
+        placements,
+        cloud,
+        merge=merge,
+        grid=merged_grid([rover], joint),
+        trajectories={rover.rover_id: joint.pose_at(rover.rover_id)(rover.slam.stamps)},
     )
 
 
