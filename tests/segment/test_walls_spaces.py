@@ -61,3 +61,21 @@ def test_two_spaces_joined_by_a_door_are_named_in_visit_order() -> None:
     assert [s.name for s in spaces] == ["corridor", "room-1"]
     assert abs(spaces[0].area_m2 - 30.0) < 1.5 and abs(spaces[1].area_m2 - 25.0) < 1.5
     assert find_spaces(np.full((10, 10), 0.5, np.float32), res, (0.0, 0.0)) == []
+
+
+def test_a_long_space_ends_where_its_cells_do_not_at_its_percentiles() -> None:
+    # A 55 m × 2.4 m corridor of 5 cm cells (centres 2.5 cm inside its faces) with a door's cells
+    # reaching 15 cm into one side wall: the 1st/99th percentiles trim 0.55 m off each end, more
+    # than the search for its end walls allows; its edges are its end cells.
+    from roverscan.segment.spaces import Space
+
+    xs, ys = np.meshgrid(np.arange(0.025, 55.0, 0.05), np.arange(0.025, 2.4, 0.05))
+    door = np.stack(np.meshgrid(np.arange(20.025, 20.9, 0.05), np.arange(2.425, 2.55, 0.05)), -1)
+    cells = np.vstack([np.column_stack([xs.ravel(), ys.ravel()]), door.reshape(-1, 2)])
+    space = Space("corridor", cells, 0.05, True, 0)
+    lo, hi = space.span_along(np.array([1.0, 0.0]))
+    assert lo > 0.5 and hi < 54.5
+    lo, hi = space.edges_along(np.array([1.0, 0.0]))
+    assert abs(lo - 0.025) < 1e-9 and abs(hi - 54.975) < 1e-9
+    lo, hi = space.edges_along(np.array([0.0, 1.0]))  # the door's cells are not the corridor's edge
+    assert abs(lo - 0.025) < 1e-9 and abs(hi - 2.375) < 1e-9

@@ -161,7 +161,7 @@ def measure_spaces(
         families = wall_families(walls, MeasureParams())
         for fam, other_fam in ((families[0], families[1]), (families[1], families[0])):
             d, other = fam.direction, other_fam.direction
-            lo_edge, hi_edge = space.span_along(d)
+            lo_edge, hi_edge = space.edges_along(d)
             lo = _bounding_face(space, segments, d, lo_edge, +1.0, other, p)
             hi = _bounding_face(space, segments, d, hi_edge, -1.0, other, p)
             bearing = round(math.degrees(math.atan2(d[1], d[0])), 1) % 180.0

@@ -64,6 +64,29 @@ class Space:
         s = self.cells_xy @ np.asarray(direction)[:2]
         return float(np.percentile(s, 1.0)), float(np.percentile(s, 99.0))
 
+    def edges_along(self, direction: FloatArray, min_share: float = 0.5) -> tuple[float, float]:
+        """Where the space ends along a horizontal direction: from its cells' 1st/99th percentile
+        outwards while the cells across it (in slices one map cell wide) still number
+        ``min_share`` of the median slice's. The percentiles alone trim 1 % of the extent at each
+        end (0.55 m of a 55 m corridor, more than the search for its end walls allows); a door's
+        few cells reaching into the wall stay out."""
+        s = self.cells_xy @ np.asarray(direction)[:2]
+        lo, hi = float(np.percentile(s, 1.0)), float(np.percentile(s, 99.0))
+        start = float(s.min())
+        bin_m = self.resolution_m
+        bins = np.round((s - start) / bin_m).astype(np.int64)  # on axis, a slice is a row of cells
+        counts = np.bincount(bins)
+        first, last = round((lo - start) / bin_m), min(round((hi - start) / bin_m), len(counts) - 1)
+        if last <= first:
+            return lo, hi
+        enough = min_share * float(np.median(counts[first : last + 1]))
+        while first > 0 and counts[first - 1] >= enough:
+            first -= 1
+        while last < len(counts) - 1 and counts[last + 1] >= enough:
+            last += 1
+        inside = (bins >= first) & (bins <= last)
+        return min(lo, float(s[inside].min())), max(hi, float(s[inside].max()))
+
     def summary(self) -> dict[str, Any]:
         """The space as plain numbers, for reports."""
         return {
