@@ -130,3 +130,38 @@ def test_an_outer_wall_as_rough_as_its_own_range_noise_bounds_the_survey() -> No
     # and the corridor walls do not bound the path.
     without = measure_space(segmentation, path_xy=path)
     assert without.value("width") is None and "beyond the outermost wall planes" in without.missing["width"]
+
+
+def test_a_pair_with_a_far_face_is_measured_along_the_family_direction() -> None:
+    # The same building: its 45 m outer walls, seen only from far, are fitted 0.18° and 0.10° off
+    # (in the same sense), their centroids 8.5 m apart along them. Each centroid's distance to the
+    # other, tilted plane is then 2.7 cm off; along the family's direction it is exact.
+    def with_points(plane: Plane, first: int) -> Plane:
+        plane.inliers = np.arange(first, first + len(plane.inliers))
+        return plane
+
+    def tilted(plane: Plane, degrees: float, x: float) -> Plane:
+        t = np.radians(degrees)
+        plane.normal = np.array([np.sin(t), np.cos(t), 0.0])
+        plane.centroid = np.array([x, plane.centroid[1], 1.5])
+        plane.offset_m = float(plane.normal @ plane.centroid)
+        return plane
+
+    corridor_a = with_points(wall(None, 8.4, 90_000, 0.006, 50.0), 0)
+    corridor_b = with_points(wall(None, 10.8, 90_000, 0.006, 50.0), 90_000)
+    outer_a = tilted(with_points(wall(None, 0.0, 8000, 0.04, 45.0), 180_000), 0.18, 23.2)
+    outer_b = tilted(with_points(wall(None, 19.2, 7000, 0.04, 45.0), 188_000), 0.10, 31.7)
+    ends = [
+        with_points(wall(x, None, 3000, 0.004, 19.2), 195_000 + 3000 * k) for k, x in enumerate((0.0, 55.0))
+    ]
+    for plane in (corridor_a, corridor_b):
+        plane.centroid = np.array([27.5, plane.centroid[1], 1.5])
+    sigma = np.full(201_000, 0.0005)
+    sigma[180_000:195_000] = 0.07
+    segmentation = Segmentation(
+        [corridor_a, corridor_b, outer_a, outer_b, *ends], np.zeros(0, dtype=np.int64)
+    )
+    path = np.column_stack([np.linspace(1.0, 54.0, 200), 9.6 + 7.0 * np.sin(np.linspace(0, 20, 200))])
+    width = measure_space(segmentation, path_xy=path, point_sigma=sigma).value("width")
+    assert width is not None and abs(width - 19.2) < 0.002
+    assert abs(plane_distance(outer_a, outer_b) - 19.2) > 0.02

@@ -82,6 +82,11 @@ class MeasureParams:
     # an outer wall seen only from 6–8 m through doors is as rough as 1 % of that range, while a
     # plane gathered from a sill and reveals is rough although its points were measured precisely.
     max_wall_rms_noise_factor: float = 1.0
+    # A wall whose points' range σ is this large (rms) was seen only from far: its own normal is
+    # tilted by the noise and the parts of it seen through different doors (0.1–0.2° on the new
+    # building's 45 m outer walls, whose centroids lie 8 m apart along them: 2.7 cm on the
+    # width), so a pair with such a wall is measured along the family's direction.
+    far_face_noise_m: float = 0.01
 
 
 @dataclass
@@ -105,14 +110,23 @@ def distance_along(a: Plane, b: Plane, direction: np.ndarray) -> float:
     return abs(float((b.centroid - a.centroid) @ direction))
 
 
-def wall_pair_distance(a: Plane, b: Plane, direction: np.ndarray, max_own_tilt_deg: float = 1.0) -> float:
+def wall_pair_distance(
+    a: Plane, b: Plane, direction: np.ndarray, max_own_tilt_deg: float = 1.0, far: bool = False
+) -> float:
     """Distance between two opposing walls of the family with normal ``direction``: plane to plane
-    with their own normals (``plane_distance``) when both lie within ``max_own_tilt_deg`` of it,
-    else with the family's normal (``distance_along``); see the module text."""
+    with their own normals (``plane_distance``) when both lie within ``max_own_tilt_deg`` of it
+    and neither is ``far`` (seen only from far: its points' range noise is centimetres), else
+    with the family's normal (``distance_along``); see the module text."""
     cos_limit = math.cos(math.radians(max_own_tilt_deg))
-    if min(abs(float(a.normal @ direction)), abs(float(b.normal @ direction))) >= cos_limit:
+    if not far and min(abs(float(a.normal @ direction)), abs(float(b.normal @ direction))) >= cos_limit:
         return plane_distance(a, b)
     return distance_along(a, b, direction)
+
+
+def is_far_face(wall: Plane, point_sigma: np.ndarray | None, params: MeasureParams | None = None) -> bool:
+    """Whether a wall was seen only from far: the rms of its points' datasheet range σ is at
+    least ``MeasureParams.far_face_noise_m`` (False without the cloud's σ)."""
+    return _range_noise(wall, point_sigma) >= (params or MeasureParams()).far_face_noise_m
 
 
 def _range_noise(wall: Plane, point_sigma: np.ndarray | None) -> float:
@@ -222,7 +236,9 @@ def _group_position(group: list[Plane], direction: np.ndarray) -> tuple[Plane, f
     return best, float(weights @ shifts / weights.sum())
 
 
-def _outermost_pair(family: _Family, params: MeasureParams) -> tuple[Plane, Plane, float] | None:
+def _outermost_pair(
+    family: _Family, params: MeasureParams, point_sigma: np.ndarray | None = None
+) -> tuple[Plane, Plane, float] | None:
     """The outermost walls of a family and the distance between their surfaces.
 
     Each end is the outermost wall together with the parallel planes of its surface
@@ -238,7 +254,8 @@ def _outermost_pair(family: _Family, params: MeasureParams) -> tuple[Plane, Plan
     hi_group = _outer_group(family, family.walls[int(np.argmax(positions))], +1.0, params)
     lo, lo_shift = _group_position(lo_group, family.direction)
     hi, hi_shift = _group_position(hi_group, family.direction)
-    return lo, hi, wall_pair_distance(lo, hi, family.direction) + hi_shift - lo_shift
+    far = is_far_face(lo, point_sigma, params) or is_far_face(hi, point_sigma, params)
+    return lo, hi, wall_pair_distance(lo, hi, family.direction, far=far) + hi_shift - lo_shift
 
 
 def _path_beyond(
@@ -308,13 +325,13 @@ def measure_space(
     spans: list[tuple[float, str, float]] = []  # (distance, method, how far the family's walls run)
     unbounded: list[str] = []
     for family in wall_families(walls, params):
-        pair = _outermost_pair(family, params)
+        pair = _outermost_pair(family, params, sigma)
         beyond = _path_beyond(pair, family, path_xy)
         family_rows = [w for w in rows if _in_family(w, family, params)]
         if (pair is None or beyond > params.path_margin_m) and family_rows and path_xy is not None:
             # The walls the path runs up to may be rows of the horizontal lidar alone.
             with_rows = _Family(family.direction, family.walls + family_rows)
-            row_pair = _outermost_pair(with_rows, params)
+            row_pair = _outermost_pair(with_rows, params, sigma)
             if row_pair is not None and _path_beyond(row_pair, with_rows, path_xy) <= params.path_margin_m:
                 family, pair, beyond = with_rows, row_pair, 0.0
         if pair is None:
