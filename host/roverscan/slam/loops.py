@@ -142,7 +142,10 @@ class Submap:
     def tree(self) -> cKDTree:
         """A k-d tree of the submap's points (built on first use)."""
         if self._tree is None:
-            self._tree = cKDTree(self.points)
+            # Sliding-midpoint splits (no median search) and no shrinking of the nodes' boxes: the
+            # same nearest points, built ~1.5× faster on a submap's 1000-6000 points (most trees
+            # serve only the few normals a keyframe's scan left undefined).
+            self._tree = cKDTree(self.points, balanced_tree=False, compact_nodes=False)
         return self._tree
 
     def correlative_search(

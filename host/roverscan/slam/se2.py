@@ -69,6 +69,17 @@ def inverse(a: ArrayLike) -> FloatArray:
 
 def relative(a: ArrayLike, b: ArrayLike) -> FloatArray:
     """⊖a ⊕ b: pose b seen from pose a (the motion from a to b in a's frame)."""
+    a = np.asarray(a, dtype=np.float64)
+    b = np.asarray(b, dtype=np.float64)
+    if a.shape == (3,) and b.shape == (3,):
+        # One pose each (~4 per scan in the front end): the same arithmetic as inverse then
+        # compose, without the intermediate array.
+        ax, ay, ayaw = a.tolist()
+        bx, by, byaw = b.tolist()
+        cos, sin = math.cos(ayaw), math.sin(ayaw)
+        ix, iy, iyaw = -cos * ax - sin * ay, sin * ax - cos * ay, _wrap_scalar(-ayaw)
+        cos, sin = math.cos(iyaw), math.sin(iyaw)
+        return np.array([ix + cos * bx - sin * by, iy + sin * bx + cos * by, _wrap_scalar(iyaw + byaw)])
     return compose(inverse(a), b)
 
 
