@@ -126,3 +126,22 @@ def test_optimisation_is_the_same_with_the_compiled_parts_and_without(
     reference = drifted_graph(seed=7).optimize()
     np.testing.assert_allclose(compiled, reference, atol=1e-9)
     assert np.abs(compiled - start).max() > 0.05  # the loops moved the second lap
+
+
+def test_the_block_pattern_orders_as_the_node_graph() -> None:
+    # The ordering read from the normal equations' block pattern is the one made from the edges
+    # (repeated edges, an anchored node and a node whose only edge reaches it).
+    count = 80
+    first, second = chain_with_loops(count, 25, seed=9)
+    first = np.concatenate([first, first[:5], [0]])
+    second = np.concatenate([second, second[:5], [count - 1]])
+    free = np.ones(count, dtype=bool)
+    free[[0, 41]] = False
+    column = np.cumsum(free) - 1
+    free_count = int(free.sum())
+    pattern = _SparsePattern(first, second, free, column, free_count)
+    keep = free[first] & free[second]
+    expected = _node_order(column[first[keep]], column[second[keep]], free_count)
+    assert pattern._ldl is not None
+    np.testing.assert_array_equal(pattern._ldl.order, expected)
+    assert sorted(expected) == list(range(3 * free_count))

@@ -377,8 +377,8 @@ class _SparsePattern:
         # The compiled LDLᵀ with its ordering and analysis made once for the whole optimisation.
         self._ldl: sparse_ldl.SparseLDL | None = None
         if sparse_ldl.AVAILABLE:
-            keep = self.block_keep[(0, 1)]
-            order = _node_order(column[edge_i[keep]], column[edge_j[keep]], free_count)
+            block_indptr = np.concatenate([[0], np.cumsum(per_column)])
+            order = _block_order(block_indptr, block_row, block_col)
             self._ldl = sparse_ldl.SparseLDL(self.indptr, self.indices, order)
 
     def matrix(self, values: FloatArray) -> sp.csc_matrix:
@@ -408,6 +408,28 @@ def _node_order(first: NDArray[np.intp], second: NDArray[np.intp], count: int) -
     adjacency.data[:] = 1.0
     degree = np.asarray(adjacency.getnnz(axis=0), dtype=np.float64)
     stand_in = (adjacency + sp.diags(degree + 1.0)).tocsc()
+    return _order_of_stand_in(stand_in, count)
+
+
+def _block_order(
+    block_indptr: NDArray[np.intp], block_row: NDArray[np.intp], block_col: NDArray[np.intp]
+) -> NDArray[np.int64]:
+    """:func:`_node_order` from the pattern's blocks (by block column, ``block_indptr`` into
+    ``block_row``, a diagonal block in every column): the same stand-in matrix — the off-diagonal
+    blocks are the free nodes' graph — made directly in compressed columns instead of through
+    scipy's COO sums and conversions, which were ~¾ of the ordering's time on the Freiburg 079 log."""
+    count = len(block_indptr) - 1
+    degree = np.diff(block_indptr) - 1
+    data = np.where(block_row == block_col, degree[block_col] + 1.0, 1.0)
+    stand_in = sp.csc_matrix(
+        (data, block_row.astype(np.int32), block_indptr.astype(np.int32)), shape=(count, count)
+    )
+    return _order_of_stand_in(stand_in, count)
+
+
+def _order_of_stand_in(stand_in: sp.csc_matrix, count: int) -> NDArray[np.int64]:
+    """SuperLU's minimum-degree order of the node graph's stand-in matrix, each node's three
+    unknowns kept together."""
     factor = spla.splu(stand_in, permc_spec="MMD_AT_PLUS_A", options={"SymmetricMode": True})
     # SuperLU's perm_c maps an old column to its new position.
     nodes = np.empty(count, dtype=np.int64)
