@@ -145,3 +145,17 @@ def test_the_block_pattern_orders_as_the_node_graph() -> None:
     assert pattern._ldl is not None
     np.testing.assert_array_equal(pattern._ldl.order, expected)
     assert sorted(expected) == list(range(3 * free_count))
+
+
+def test_compiled_edge_errors_are_the_numpy_ones() -> None:
+    graph = drifted_graph(seed=3)
+    edge_i, edge_j, z, omega, _ = graph._edge_arrays()
+    poses = graph.poses + np.random.default_rng(4).normal(scale=[0.3, 0.3, 2.0], size=graph.poses.shape)
+    e, a, b, chi2 = posegraph_kernels.errors_and_jacobians(
+        poses, edge_i.astype(np.int64), edge_j.astype(np.int64), z, omega
+    )
+    reference = _errors_and_jacobians(poses, edge_i, edge_j, z)
+    for compiled, expected in zip((e, a, b), reference, strict=True):
+        np.testing.assert_array_equal(compiled, expected)
+    np.testing.assert_array_equal(chi2, np.einsum("ea,eab,eb->e", *(reference[0], omega, reference[0])))
+    assert np.abs(e[:, 2]).max() > 1.0  # the headings wrapped across ±π somewhere

@@ -207,9 +207,17 @@ class PoseGraph:
         if len(edge_i) == 0 or free_count == 0:
             return x, OptimizationReport(0, 0.0, 0.0, np.ones(len(edge_i)))
 
+        compiled = posegraph_kernels.AVAILABLE
+        if compiled:
+            edge_i64 = edge_i.astype(np.int64)
+            edge_j64 = edge_j.astype(np.int64)
+
         def robust_cost(poses: FloatArray) -> tuple[float, FloatArray, FloatArray, FloatArray, FloatArray]:
-            e, a, b = _errors_and_jacobians(poses, edge_i, edge_j, z)
-            chi2 = np.einsum("ea,eab,eb->e", e, omega, e)
+            if compiled:
+                e, a, b, chi2 = posegraph_kernels.errors_and_jacobians(poses, edge_i64, edge_j64, z, omega)
+            else:
+                e, a, b = _errors_and_jacobians(poses, edge_i, edge_j, z)
+                chi2 = np.einsum("ea,eab,eb->e", e, omega, e)
             rho, w = self._kernel(chi2)
             rho = np.where(robust, rho, chi2)
             w = np.where(robust, w, 1.0)

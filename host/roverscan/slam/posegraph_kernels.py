@@ -9,6 +9,8 @@ as the compiled factorisation (sparse_ldl) that follows.
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 from numpy.typing import NDArray
 
@@ -71,9 +73,69 @@ def _normal_equations(
     return entries, gradient
 
 
+def _errors_and_jacobians(
+    poses: FloatArray, edge_i: IntArray, edge_j: IntArray, z: FloatArray, omega: FloatArray
+) -> tuple[FloatArray, FloatArray, FloatArray, FloatArray]:
+    """posegraph._errors_and_jacobians in one loop over the edges (~20 numpy expressions over
+    every edge's cosines, sines and blocks there) with each edge's χ² = eᵀΩe: e (E, 3), A, B
+    (E, 3, 3), χ² (E,) — the same numbers, χ² summed in the order of
+    ``np.einsum("ea,eab,eb->e")`` (which alone took as long as the rest)."""
+    count = edge_i.shape[0]
+    e = np.empty((count, 3))
+    a = np.zeros((count, 3, 3))
+    b = np.zeros((count, 3, 3))
+    chi2 = np.empty(count)
+    two_pi = 2.0 * math.pi
+    for k in range(count):
+        i = edge_i[k]
+        j = edge_j[k]
+        ci = math.cos(poses[i, 2])
+        si = math.sin(poses[i, 2])
+        cz = math.cos(z[k, 2])
+        sz = math.sin(z[k, 2])
+        dx = poses[j, 0] - poses[i, 0]
+        dy = poses[j, 1] - poses[i, 1]
+        # R_iᵀ (t_j − t_i) and its derivative by ψ_i.
+        lx = ci * dx + si * dy
+        ly = -si * dx + ci * dy
+        dlx = -si * dx + ci * dy
+        dly = -ci * dx - si * dy
+        ux = lx - z[k, 0]
+        uy = ly - z[k, 1]
+        e0 = cz * ux + sz * uy
+        e1 = -sz * ux + cz * uy
+        e2 = (poses[j, 2] - poses[i, 2] - z[k, 2] + math.pi) % two_pi - math.pi
+        e[k, 0] = e0
+        e[k, 1] = e1
+        e[k, 2] = e2
+        # R_zᵀ R_iᵀ = rotation by −(ψ_z + ψ_i).
+        c = math.cos(z[k, 2] + poses[i, 2])
+        s = math.sin(z[k, 2] + poses[i, 2])
+        b[k, 0, 0] = c
+        b[k, 0, 1] = s
+        b[k, 1, 0] = -s
+        b[k, 1, 1] = c
+        b[k, 2, 2] = 1.0
+        a[k, 0, 0] = -c
+        a[k, 0, 1] = -s
+        a[k, 1, 0] = s
+        a[k, 1, 1] = -c
+        a[k, 2, 2] = -1.0
+        a[k, 0, 2] = cz * dlx + sz * dly
+        a[k, 1, 2] = -sz * dlx + cz * dly
+        total = 0.0
+        for r in range(3):
+            for c in range(3):
+                total += e[k, r] * omega[k, r, c] * e[k, c]
+        chi2[k] = total
+    return e, a, b, chi2
+
+
 if AVAILABLE:
     from numba import njit
 
     _normal_equations = njit(cache=True, nogil=True)(_normal_equations)
+    _errors_and_jacobians = njit(cache=True, nogil=True)(_errors_and_jacobians)
 
 normal_equations = _normal_equations
+errors_and_jacobians = _errors_and_jacobians
