@@ -461,11 +461,10 @@ def wall_segments(
     for index, plane in enumerate(segmentation.planes):
         if plane.kind != PlaneKind.WALL:
             continue
-        support = plane.inliers if plane.reach is None else np.union1d(plane.inliers, plane.reach)
-        members = pts[support]
-        member_row = None if source is None else np.asarray(source)[support] == PointSource.HORIZONTAL
+        members = pts[plane.inliers]
+        member_row = None if source is None else np.asarray(source)[plane.inliers] == PointSource.HORIZONTAL
         member_precise = (
-            None if range_sigma is None else np.asarray(range_sigma)[support] <= p.jamb_max_sigma_m
+            None if range_sigma is None else np.asarray(range_sigma)[plane.inliers] <= p.jamb_max_sigma_m
         )
         normal = plane.normal.copy()
         u_axis = np.cross(UP, normal)
