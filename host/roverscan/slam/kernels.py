@@ -297,19 +297,7 @@ def _fan_polygons(
     incidence = np.empty(count)
     half_length = np.empty(count)
     for i in range(count):
-        ox = endpoints[i, 0] - sensor_x
-        oy = endpoints[i, 1] - sensor_y
-        length = max(math.hypot(ox, oy), 1e-9)
-        bx = ox / length
-        by = oy / length
-        sin_incidence = 1.0
-        if count >= 3:
-            a = max(i - 1, 0) if i < count - 1 else count - 2
-            b = min(i + 1, count - 1) if i > 0 else 1
-            tx = endpoints[b, 0] - endpoints[a, 0]
-            ty = endpoints[b, 1] - endpoints[a, 1]
-            norm = max(math.hypot(tx, ty), 1e-9)
-            sin_incidence = abs(bx * ty - by * tx) / norm
+        bx, by, length, sin_incidence = _beam_geometry(sensor_x, sensor_y, endpoints, i)
         beam_x[i] = bx
         beam_y[i] = by
         incidence[i] = max(sin_incidence, 0.1)
@@ -426,6 +414,28 @@ def _scan_to_base(
     return points[:k].copy(), index[:k].copy()
 
 
+def _beam_geometry(
+    sensor_x: float, sensor_y: float, endpoints: FloatArray, i: int
+) -> tuple[float, float, float, float]:
+    """Return ``i``'s unit direction from the sensor, its range, and the sine of its incidence on the
+    surface (the surface's tangent from the neighbouring returns; 1 with fewer than three)."""
+    count = endpoints.shape[0]
+    ox = endpoints[i, 0] - sensor_x
+    oy = endpoints[i, 1] - sensor_y
+    length = max(math.hypot(ox, oy), 1e-9)
+    bx = ox / length
+    by = oy / length
+    sin_incidence = 1.0
+    if count >= 3:
+        a = max(i - 1, 0) if i < count - 1 else count - 2
+        b = min(i + 1, count - 1) if i > 0 else 1
+        tx = endpoints[b, 0] - endpoints[a, 0]
+        ty = endpoints[b, 1] - endpoints[a, 1]
+        norm = max(math.hypot(tx, ty), 1e-9)
+        sin_incidence = abs(bx * ty - by * tx) / norm
+    return bx, by, length, sin_incidence
+
+
 def _fan_outline(
     sensor_x: float,
     sensor_y: float,
@@ -443,19 +453,7 @@ def _fan_outline(
         outline[i, 0] = sensor_x
         outline[i, 1] = sensor_y
     for i in range(count):
-        ox = endpoints[i, 0] - sensor_x
-        oy = endpoints[i, 1] - sensor_y
-        length = max(math.hypot(ox, oy), 1e-9)
-        bx = ox / length
-        by = oy / length
-        sin_incidence = 1.0
-        if count >= 3:
-            a = max(i - 1, 0) if i < count - 1 else count - 2
-            b = min(i + 1, count - 1) if i > 0 else 1
-            tx = endpoints[b, 0] - endpoints[a, 0]
-            ty = endpoints[b, 1] - endpoints[a, 1]
-            norm = max(math.hypot(tx, ty), 1e-9)
-            sin_incidence = abs(bx * ty - by * tx) / norm
+        bx, by, length, sin_incidence = _beam_geometry(sensor_x, sensor_y, endpoints, i)
         pull_back = min(clearance_m / max(sin_incidence, 0.1), 0.5 * length)
         outline[beam_order[i] + 1, 0] = endpoints[i, 0] - bx * pull_back
         outline[beam_order[i] + 1, 1] = endpoints[i, 1] - by * pull_back
@@ -946,6 +944,7 @@ if AVAILABLE:
     _gauss_newton_level = njit(cache=True, nogil=True)(_gauss_newton_level)
     _update_cells = njit(cache=True, nogil=True)(_update_cells)
     _max_pool = njit(cache=True, nogil=True)(_max_pool)
+    _beam_geometry = njit(cache=True, nogil=True)(_beam_geometry)
     _fan_outline = njit(cache=True, nogil=True)(_fan_outline)
     _scan_to_base = njit(cache=True, nogil=True)(_scan_to_base)
     _facing_returns = njit(cache=True, nogil=True)(_facing_returns)
