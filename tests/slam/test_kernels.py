@@ -174,7 +174,8 @@ def test_a_pooled_level_holds_the_largest_of_the_fine_cells_it_covers(
 
 def test_all_levels_fans_at_once_equal_each_level_alone() -> None:
     """LogOddsGrid.update_fans (every level's polygon from one compiled call) writes the same map
-    as each level's update_fan, also where the grids grow."""
+    as each level's update with its own fan outline (pipeline.fan_outline at the level's
+    resolution), also where the grids grow."""
     config = SlamConfig()
     scan = synthetic_scan(
         room_segments(), static_pose(np.zeros(3)), 0.0, noise=0.003, rng=np.random.default_rng(7)
@@ -191,7 +192,10 @@ def test_all_levels_fans_at_once_equal_each_level_alone() -> None:
             together, sensor, endpoints, returns.beam_order, returns.sample_count, lower, upper
         )
         for grid in alone:
-            grid.update_fan(sensor, endpoints, returns.beam_order, returns.sample_count, lower, upper)
+            outline = fan_outline(
+                sensor, endpoints, returns.beam_order, returns.sample_count, grid.resolution
+            )
+            grid.update(sensor, endpoints, outline)
     for a, b in zip(together, alone, strict=True):
         np.testing.assert_array_equal(a.origin, b.origin)
         np.testing.assert_array_equal(a.log_odds, b.log_odds)

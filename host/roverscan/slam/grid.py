@@ -271,38 +271,6 @@ class LogOddsGrid:
             not self._probability_deferred,
         )
 
-    def update_fan(
-        self,
-        sensor_xy: FloatArray,
-        endpoints: FloatArray,
-        beam_order: NDArray[np.intp],
-        sample_count: int,
-        lower: FloatArray,
-        upper: FloatArray,
-    ) -> None:
-        """:meth:`update` with the fan outline made here (returns pulled back by one cell, as
-        ``pipeline.fan_outline`` makes it) and the box [lower, upper] of the returns and the sensor
-        given — one compiled call per level instead of three (compiled path only)."""
-        if len(endpoints) == 0:
-            return
-        c_lo, r_lo, c_hi, r_hi = self._update_window(lower, upper)
-        mask = kernels.fan_mask(r_hi - r_lo, c_hi - c_lo)
-        polygon, cells = kernels.fan_polygon(
-            float(sensor_xy[0]),
-            float(sensor_xy[1]),
-            endpoints,
-            beam_order,
-            sample_count,
-            self.resolution,
-            float(self.origin[0]),
-            float(self.origin[1]),
-            self.resolution,
-            int(c_lo),
-            int(r_lo),
-            _POLY_SHIFT,
-        )
-        self._apply_fan(mask, polygon, cells, r_lo, c_lo)
-
     @staticmethod
     def update_fans(
         levels: list[LogOddsGrid],
@@ -313,9 +281,11 @@ class LogOddsGrid:
         lower: FloatArray,
         upper: FloatArray,
     ) -> None:
-        """:meth:`update_fan` of every level in ``levels``, their polygons and return cells made in
-        one compiled call (``kernels.fan_polygons``: the beams' geometry once for all levels) —
-        the same maps (compiled path only)."""
+        """:meth:`update` of every level in ``levels`` with its fan outline (``pipeline.fan_outline``,
+        returns pulled back by one of the level's cells) and the box [lower, upper] of the returns and
+        the sensor given: every level's polygon and return cells made in one compiled call
+        (``kernels.fan_polygons``: the beams' geometry once for all levels) — the same maps
+        (compiled path only)."""
         if len(endpoints) == 0 or not levels:
             return
         windows = [grid._update_window(lower, upper) for grid in levels]  # may grow the grids

@@ -254,26 +254,6 @@ def fan_mask(rows: int, columns: int) -> NDArray[np.uint8]:
     return np.zeros((rows, (columns + 7) // 8 * 8), dtype=np.uint8)
 
 
-def _fan_polygon(
-    sensor_x: float,
-    sensor_y: float,
-    endpoints: FloatArray,
-    beam_order: NDArray[np.intp],
-    sample_count: int,
-    clearance_m: float,
-    origin_x: float,
-    origin_y: float,
-    resolution: float,
-    col0: int,
-    row0: int,
-    shift: int,
-) -> tuple[NDArray[np.int32], NDArray[np.intp]]:
-    """_fan_outline and then _fan_cells in one call (a map update's per-level work before the
-    rasteriser): the fixed-point free-space polygon and the returns' cells."""
-    outline = _fan_outline(sensor_x, sensor_y, endpoints, beam_order, sample_count, clearance_m)
-    return _fan_cells(outline, endpoints, origin_x, origin_y, resolution, col0, row0, shift)
-
-
 def _fan_polygons(
     sensor_x: float,
     sensor_y: float,
@@ -285,11 +265,11 @@ def _fan_polygons(
     corners: NDArray[np.int64],
     shift: int,
 ) -> tuple[NDArray[np.int32], NDArray[np.intp]]:
-    """_fan_polygon for every map level at once (level k: cells of ``resolutions[k]``, its grid's
-    origin ``origins[k]``, its window's first column and row ``corners[k]``, each return pulled
-    back by one of its cells): the beams' directions and incidences, which do not depend on the
-    level, are computed once. The same numbers as _fan_polygon level by level; polygons (L, M, 1,
-    2) and the returns' cells (L, N, 2)."""
+    """_fan_outline then _fan_cells for every map level at once (level k: cells of
+    ``resolutions[k]``, its grid's origin ``origins[k]``, its window's first column and row
+    ``corners[k]``, each return pulled back by one of its cells): the beams' directions and
+    incidences, which do not depend on the level, are computed once. The same numbers as those two
+    level by level; polygons (L, M, 1, 2) and the returns' cells (L, N, 2)."""
     count = endpoints.shape[0]
     levels = resolutions.shape[0]
     beam_x = np.empty(count)
@@ -951,7 +931,6 @@ if AVAILABLE:
     _deskew_by_velocity = njit(cache=True, nogil=True)(_deskew_by_velocity)
     _box_around = njit(cache=True, nogil=True)(_box_around)
     _fan_cells = njit(cache=True, nogil=True)(_fan_cells)
-    _fan_polygon = njit(cache=True, nogil=True)(_fan_polygon)
     _fan_polygons = njit(cache=True, nogil=True)(_fan_polygons)
     _nearest_in_cells = njit(cache=True, nogil=True)(_nearest_in_cells)
     _point_to_line_normal_equations = njit(cache=True, nogil=True)(_point_to_line_normal_equations)
@@ -969,7 +948,6 @@ facing_returns = _facing_returns
 deskew_by_velocity = _deskew_by_velocity
 box_around = _box_around
 fan_cells = _fan_cells
-fan_polygon = _fan_polygon
 fan_polygons = _fan_polygons
 gauss_newton_level = _gauss_newton_level
 nearest_in_cells = _nearest_in_cells
