@@ -45,6 +45,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 from numpy.typing import NDArray
 
+from roverscan.scoring import align_se2
 from roverscan.slam.config import SlamConfig
 from roverscan.slam.deskew import deskew, motion_from_odometry, mount_pose_array, scan_to_base
 from roverscan.slam.grid import OccupancyGrid
@@ -597,9 +598,14 @@ def optimise_team(
     )
 
 
+def _pair_key(a: str, b: str) -> str:
+    """The key of the pair ``a``, ``b`` in ``pair_edges`` (either order)."""
+    return f"{a}-{b}" if a < b else f"{b}-{a}"
+
+
 def _count(pair_edges: dict[str, int], a: str, b: str, n: int = 1) -> None:
     """Count ``n`` inter-rover edges between ``a`` and ``b`` (either order)."""
-    key = f"{a}-{b}" if a < b else f"{b}-{a}"
+    key = _pair_key(a, b)
     pair_edges[key] = pair_edges.get(key, 0) + n
 
 
@@ -655,9 +661,13 @@ def placement_departures(
         change[2] = math.remainder(float(change[2]), 2 * math.pi)
         covariance = np.asarray(relation.covariance, dtype=np.float64) + 1e-12 * np.eye(3)
         sigma = math.sqrt(max(float(change @ np.linalg.solve(covariance, change)), 0.0))
-        key = f"{relation.a}-{relation.b}" if relation.a < relation.b else f"{relation.b}-{relation.a}"
         out[f"{relation.a}-{relation.b}"] = Departure(
-            relation.a, relation.b, relation.method, change, sigma, pair_edges.get(key, 0)
+            relation.a,
+            relation.b,
+            relation.method,
+            change,
+            sigma,
+            pair_edges.get(_pair_key(relation.a, relation.b), 0),
         )
     return out
 
@@ -684,17 +694,12 @@ def position_fit(poses: FloatArray, onto: FloatArray) -> FloatArray | None:
     """The rigid motion (x, y, yaw) that lays the positions of ``poses`` onto those of ``onto``
     in the least-squares sense (Umeyama, SE(2)), or None when the positions span less than
     ``GAUGE_MIN_SPREAD_M`` (a rover waiting in place: the rotation is not defined by them)."""
-    a, b = poses[:, :2], onto[:, :2]
-    mean_a, mean_b = a.mean(axis=0), b.mean(axis=0)
-    da, db = a - mean_a, b - mean_b
-    if math.sqrt(float(np.mean(np.sum(da * da, axis=1)))) < GAUGE_MIN_SPREAD_M:
+    a = poses[:, :2]
+    spread = a - a.mean(axis=0)
+    if math.sqrt(float(np.mean(np.sum(spread * spread, axis=1)))) < GAUGE_MIN_SPREAD_M:
         return None
-    cross = float(np.sum(da[:, 0] * db[:, 1] - da[:, 1] * db[:, 0]))
-    dot = float(np.sum(da * db))
-    yaw = math.atan2(cross, dot)
-    c, s = math.cos(yaw), math.sin(yaw)
-    offset = mean_b - np.array([[c, -s], [s, c]]) @ mean_a
-    return np.array([offset[0], offset[1], yaw])
+    rotation, offset = align_se2(a, onto[:, :2])
+    return np.array([offset[0], offset[1], math.atan2(rotation[1, 0], rotation[0, 0])])
 
 
 def _add_wall_lines(
