@@ -453,6 +453,8 @@ def wall_segments(
     """
     p = params or WallParams()
     pts = np.asarray(points, dtype=np.float64)
+    # The points measured precisely enough to place a door's jamb face.
+    precise_all = None if range_sigma is None else np.asarray(range_sigma) <= p.jamb_max_sigma_m
     floor, ceiling = segmentation.floor, segmentation.ceiling
     floor_points = pts[floor.inliers] if floor is not None else np.zeros((0, 3))
     if len(floor_points) > 400_000:  # enough to tell a side; keeps large clouds fast
@@ -463,9 +465,7 @@ def wall_segments(
             continue
         members = pts[plane.inliers]
         member_row = None if source is None else np.asarray(source)[plane.inliers] == PointSource.HORIZONTAL
-        member_precise = (
-            None if range_sigma is None else np.asarray(range_sigma)[plane.inliers] <= p.jamb_max_sigma_m
-        )
+        member_precise = None if precise_all is None else precise_all[plane.inliers]
         normal = plane.normal.copy()
         u_axis = np.cross(UP, normal)
         u_axis /= np.linalg.norm(u_axis)
@@ -507,7 +507,7 @@ def wall_segments(
                 depth = plane.offset_m * sign - pts @ seen_normal
                 near = (depth > 0.0) & (depth < p.max_thickness_m)
                 near &= np.abs(pts @ seg_u_axis - 0.5 * (seg_u.min() + seg_u.max())) < 0.5 * (u_max - u_min)
-                precise = None if range_sigma is None else np.asarray(range_sigma)[near] <= p.jamb_max_sigma_m
+                precise = None if precise_all is None else precise_all[near]
                 _refine_with_reveals(
                     openings, pts[near] @ seg_u_axis, depth[near], pts[near, 2] - z0, p, precise
                 )
