@@ -9,7 +9,7 @@ import pytest
 import scipy.sparse as sp
 
 from roverscan.slam import posegraph, posegraph_kernels, sparse_ldl
-from roverscan.slam.posegraph import PoseGraph, _errors_and_jacobians, _node_order, _SparsePattern
+from roverscan.slam.posegraph import PoseGraph, _errors_and_jacobians, _order_of_stand_in, _SparsePattern
 from roverscan.slam.se2 import compose, relative
 
 pytestmark = pytest.mark.skipif(not sparse_ldl.AVAILABLE, reason="numba is not installed")
@@ -42,12 +42,25 @@ def block_matrix(first: np.ndarray, second: np.ndarray, count: int, seed: int) -
     return matrix
 
 
+def node_order(first: np.ndarray, second: np.ndarray, count: int) -> np.ndarray:
+    """The minimum-degree order of the free nodes' graph from its edges ``first``–``second`` (block
+    columns), the stand-in matrix made through scipy's COO sums: the order the pose graph's
+    block pattern must give (``posegraph._block_order``)."""
+    ones = np.ones(len(first))
+    adjacency = sp.coo_matrix((ones, (first, second)), shape=(count, count))
+    adjacency = (adjacency + adjacency.T).tocsc()
+    adjacency.data[:] = 1.0
+    degree = np.asarray(adjacency.getnnz(axis=0), dtype=np.float64)
+    stand_in = (adjacency + sp.diags(degree + 1.0)).tocsc()
+    return _order_of_stand_in(stand_in, count)
+
+
 def test_sparse_ldl_solves_like_dense_linear_algebra() -> None:
     count = 60
     first, second = chain_with_loops(count, 12, seed=4)
     matrix = block_matrix(first, second, count, seed=5)
     rhs = np.random.default_rng(6).normal(size=3 * count)
-    order = _node_order(first, second, count)
+    order = node_order(first, second, count)
     assert sorted(order) == list(range(3 * count))
     ldl = sparse_ldl.SparseLDL(matrix.indptr, matrix.indices, order)
     assert ldl.factor(matrix.data)
@@ -69,7 +82,7 @@ def test_sparse_ldl_refuses_a_matrix_that_is_not_positive_definite() -> None:
     indefinite = matrix - sp.identity(3 * count, format="csc") * 50.0
     indefinite = sp.csc_matrix(indefinite)
     indefinite.sort_indices()
-    ldl = sparse_ldl.SparseLDL(indefinite.indptr, indefinite.indices, _node_order(first, second, count))
+    ldl = sparse_ldl.SparseLDL(indefinite.indptr, indefinite.indices, node_order(first, second, count))
     assert not ldl.factor(indefinite.data)
     with pytest.raises(RuntimeError):
         ldl.solve(np.ones(3 * count))
@@ -141,7 +154,7 @@ def test_the_block_pattern_orders_as_the_node_graph() -> None:
     free_count = int(free.sum())
     pattern = _SparsePattern(first, second, free, column, free_count)
     keep = free[first] & free[second]
-    expected = _node_order(column[first[keep]], column[second[keep]], free_count)
+    expected = node_order(column[first[keep]], column[second[keep]], free_count)
     assert pattern._ldl is not None
     np.testing.assert_array_equal(pattern._ldl.order, expected)
     assert sorted(expected) == list(range(3 * free_count))

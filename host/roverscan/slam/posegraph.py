@@ -405,27 +405,15 @@ class _SparsePattern:
         return np.asarray(factor.solve(rhs), dtype=np.float64)
 
 
-def _node_order(first: NDArray[np.intp], second: NDArray[np.intp], count: int) -> NDArray[np.int64]:
-    """A fill-reducing order of the normal equations' unknowns (3 per free node) from the graph of
-    the free nodes (edges ``first``–``second``, in block columns): the minimum-degree ordering of
-    that graph (SuperLU's, on a stand-in matrix of its pattern; ~1.5 ms for 1440 nodes against
-    ~6 ms on the 4320 unknowns), each node's three unknowns kept together."""
-    ones = np.ones(len(first))
-    adjacency = sp.coo_matrix((ones, (first, second)), shape=(count, count))
-    adjacency = (adjacency + adjacency.T).tocsc()
-    adjacency.data[:] = 1.0
-    degree = np.asarray(adjacency.getnnz(axis=0), dtype=np.float64)
-    stand_in = (adjacency + sp.diags(degree + 1.0)).tocsc()
-    return _order_of_stand_in(stand_in, count)
-
-
 def _block_order(
     block_indptr: NDArray[np.intp], block_row: NDArray[np.intp], block_col: NDArray[np.intp]
 ) -> NDArray[np.int64]:
-    """:func:`_node_order` from the pattern's blocks (by block column, ``block_indptr`` into
-    ``block_row``, a diagonal block in every column): the same stand-in matrix — the off-diagonal
-    blocks are the free nodes' graph — made directly in compressed columns instead of through
-    scipy's COO sums and conversions, which were ~¾ of the ordering's time on the Freiburg 079 log."""
+    """A fill-reducing order of the normal equations' unknowns (3 per free node) from the pattern's
+    blocks (by block column, ``block_indptr`` into ``block_row``, a diagonal block in every
+    column): the minimum-degree ordering of the free nodes' graph (SuperLU's, on a stand-in matrix
+    of its pattern — the off-diagonal blocks are that graph; ~1.5 ms for 1440 nodes against ~6 ms
+    on the 4320 unknowns), made directly in compressed columns instead of through scipy's COO
+    sums and conversions (~¾ of the ordering's time on the Freiburg 079 log)."""
     count = len(block_indptr) - 1
     degree = np.diff(block_indptr) - 1
     data = np.where(block_row == block_col, degree[block_col] + 1.0, 1.0)
