@@ -86,6 +86,16 @@ SICK_LOG_CONFIG = SlamConfig(
     # Their noise does not grow with range: the loop ICP weighs every return alike (range weights
     # lost ACES's loops, 0.049 → 0.23 m; Freiburg 079 0.0390 → 0.0395 m).
     loop_range_weight_m=None,
+    # A rebuilt map draws one keyframe per 1.5 m (and 0.5 rad) instead of per 0.5 m: their keyframes
+    # are 1 m apart, so 0.5 m drew nearly every one, and a 25 m fan 1.5 m on repeats nearly all of
+    # the one before. After a loop search that found nothing the next waits for 2 m of travel
+    # (every other keyframe) instead of 1 m. ACES over odometry seeds default and 1–8: fans drawn
+    # 2344 → 1691, wide loop searches 73 → 55 (seed default), CPU −19 % in alternating runs;
+    # consecutive 0.0169 m / 0.278° → 0.0169 m / 0.279° mean (seed 6 0.302 → 0.297°), loops
+    # 0.0271 → 0.0279 m mean, ≤ 0.0341 m; Freiburg 079 (seeds default, 1) 0.0039 m, 0.178–0.180 →
+    # 0.180–0.181°, loops 0.0323–0.0324 → 0.0308–0.0322 m (docs/slam.md, "Throughput round 7").
+    map_keyframe_spacing_m=1.5,
+    loop_retry_distance_m=2.0,
 )
 
 
