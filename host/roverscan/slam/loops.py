@@ -48,6 +48,13 @@ _POINTWISE_MAX_HALF_CELLS = 25
 # the best elsewhere (farther than _COARSE_EXCLUSION_M) refused as ambiguous.
 _COARSE_RESOLUTION_M = 0.3
 _COARSE_EXCLUSION_M = 1.0
+# A window wider than this (m) is searched coarse first, also within the settings' window: the SICK
+# logs' ±2 m (every search not tracking a closed loop; the rover's window is 1 m, unchanged). On
+# ACES (odometry seeds default, 1–8) the exhaustive ±2 m search on the 0.1 m field took ~1.7 ms a
+# candidate; coarse first, the wide matches' CPU 0.13 → 0.09 s, consecutive 0.0169 → 0.0167 m,
+# 0.279 → 0.277°, loops 0.0279 → 0.0267 m mean (max 0.0341 → 0.0315 m), with 31–42 loops accepted
+# instead of 46–55 (the coarse peak's ambiguity check refuses more).
+_COARSE_FIRST_ABOVE_M = 1.0
 
 
 # Points bucketed in square cells for the compiled nearest-point search (see _cell_index).
@@ -374,12 +381,12 @@ def _best_and_runner_up(
 def match_loop_wide(
     submap: Submap, scan: FloatArray, guess: FloatArray, window: tuple[float, float]
 ) -> LoopMatch | None:
-    """:func:`match_loop` over a window (m, rad) wider than the settings' search window: a coarse
-    search over all of it, refused when its peak is not unique, then the settings' search and
-    checks within ±2 coarse cells and ±2 angle steps of the coarse peak. A window within the
-    settings' is searched by :func:`match_loop` alone."""
+    """:func:`match_loop` over a window (m, rad) wider than the settings' search window or than
+    _COARSE_FIRST_ABOVE_M: a coarse search over all of it, refused when its peak is not unique,
+    then the settings' search and checks within ±2 coarse cells and ±2 angle steps of the coarse
+    peak. A narrower window is searched by :func:`match_loop` alone."""
     s = submap.settings
-    if window[0] <= s.window_m and window[1] <= s.window_rad:
+    if window[0] <= min(s.window_m, _COARSE_FIRST_ABOVE_M) and window[1] <= s.window_rad:
         return match_loop(submap, scan, guess, window)
     if len(scan) > s.max_scan_points:
         scan = scan[np.linspace(0, len(scan) - 1, s.max_scan_points).astype(np.intp)]
