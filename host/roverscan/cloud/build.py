@@ -78,6 +78,9 @@ class Cloud:
     # (N,) the mean datasheet range σ (LidarSpec) of the samples behind each point, or None when
     # not known: 0.5 mm for a surface the lidar measured from near, 1 % of the range beyond.
     range_sigma_m: FloatArray | None = None
+    # (N,) the mean time (s) of the samples behind each point, or None when not known: a
+    # trajectory corrected after the cloud was built moves each point by its correction then.
+    stamps: FloatArray | None = None
 
     def __post_init__(self) -> None:
         if self.points.ndim != 2 or self.points.shape[1] != 3:
@@ -89,6 +92,8 @@ class Cloud:
             self.view = None
         if self.range_sigma_m is not None and self.range_sigma_m.shape != (len(self.points),):
             self.range_sigma_m = None
+        if self.stamps is not None and self.stamps.shape != (len(self.points),):
+            self.stamps = None
 
     def __len__(self) -> int:
         return len(self.points)
@@ -113,6 +118,7 @@ class Cloud:
             int(self.sample_counts[mask].sum()),
             None if self.view is None else self.view[mask],
             None if self.range_sigma_m is None else self.range_sigma_m[mask],
+            None if self.stamps is None else self.stamps[mask],
         )
 
     @property
@@ -234,23 +240,28 @@ def build_cloud(
     origins = lidar_to_base(np.concatenate(h_origins + v_origins), rover.horizontal_lidar.mount)
     origins = base_to_map(origins[has_pose], poses[has_pose])
     sigmas = sigmas[has_pose]
+    times = times[has_pose]
     if best_of_cell_m > 0:
         precise = PRECISE_SIGMA_FACTOR * max(
             rover.horizontal_lidar.spec.near_sigma_m, rover.vertical_lidar.spec.near_sigma_m
         )
         best = best_measurements(in_map, origins, sigmas, precise, best_of_cell_m)
         in_map, source, origins, sigmas = in_map[best], source[best], origins[best], sigmas[best]
+        times = times[best]
     towards = origins - in_map
     towards /= np.maximum(np.linalg.norm(towards, axis=1), 1e-9)[:, None]
     if progress:
         progress(label, 0.75)
     if voxel_m > 0:
+        # Times relative to the first sample keep their mean's precision.
+        t0 = float(times.min())
         pts, src, counts, values = voxel_downsample_with_values(
-            in_map, source, voxel_m, np.column_stack([towards, sigmas])
+            in_map, source, voxel_m, np.column_stack([towards, sigmas, times - t0])
         )
-        cloud = Cloud(pts, src, counts, voxel_m, raw_samples, values[:, :3], values[:, 3])
+        cloud = Cloud(pts, src, counts, voxel_m, raw_samples, values[:, :3], values[:, 3], values[:, 4] + t0)
     else:
-        cloud = Cloud(in_map, source, np.ones(len(in_map), np.int64), 0.0, raw_samples, towards, sigmas)
+        ones = np.ones(len(in_map), np.int64)
+        cloud = Cloud(in_map, source, ones, 0.0, raw_samples, towards, sigmas, times)
     if progress:
         progress(label, 1.0)
     return cloud

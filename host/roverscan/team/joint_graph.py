@@ -52,7 +52,7 @@ from roverscan.slam.grid import OccupancyGrid
 from roverscan.slam.loops import LoopSearchSettings, Submap, match_loop, submap_points
 from roverscan.slam.pipeline import new_map_levels, update_map
 from roverscan.slam.posegraph import PoseGraph
-from roverscan.slam.se2 import PoseTrack, compose, inverse, relative, transform_points
+from roverscan.slam.se2 import compose, exp_twist, inverse, log_pose, relative, transform_points
 from roverscan.team.observations import FloatArray, sightings_array
 from roverscan.team.relative_pose import UWB_SIGMA_M, _with_turn_rate_sigma
 from roverscan.team.wall_lines import KeyframeView, find_wall_lines, line_sightings, near_points
@@ -232,6 +232,12 @@ class JointGraph:
     def pose_at(self, rover_id: str) -> PoseAt:
         """base_link of ``rover_id`` in the survey frame at any times (M,) → (M, 3)."""
         return self._pose_at[rover_id]
+
+    def correction_at(self, rover_id: str, times: FloatArray) -> FloatArray:
+        """The graph's correction of ``rover_id`` (survey ← rigidly placed survey frame) at any
+        times (M,) → (M, 3), interpolated on SE(2) between the nodes around each time."""
+        chain = self.chains[rover_id]
+        return interpolate_se2(chain.stamps, compose(self.corrected[rover_id], inverse(chain.initial)), times)
 
     def largest_correction_m(self, rover_id: str) -> float:
         """How far (m) the graph moved the rover's farthest node from its rigid placement."""
@@ -681,9 +687,9 @@ def _reference_gauge(
     bends the reference's route, pinning its first pose turns the whole survey about it, and the
     survey frame — the reference's map frame — drifts from the map the reference made."""
     stamps = reference.slam.stamps
-    correction = PoseTrack(chain.stamps, compose(corrected[reference.rover_id], inverse(chain.initial)))
+    correction = compose(corrected[reference.rover_id], inverse(chain.initial))
     placed = compose(placement, reference.slam.pose_at(stamps))
-    moved = compose(correction.at(stamps), placed)
+    moved = compose(interpolate_se2(chain.stamps, correction, stamps), placed)
     gauge = position_fit(moved, placed) if GAUGE_BY_POSITIONS else None
     if gauge is None:
         gauge = trajectory_fit(moved, placed)
@@ -895,14 +901,29 @@ def _corrected_pose_at(
 ) -> PoseAt:
     """The rover's SLAM pose_at, placed, with the graph's correction (survey ← placed survey, one
     per node) interpolated in time between its nodes."""
-    corrections = PoseTrack(chain.stamps, compose(corrected, inverse(chain.initial)))
+    corrections = compose(corrected, inverse(chain.initial))
     slam_pose_at = rover.slam.pose_at
 
     def pose_at(times: FloatArray) -> FloatArray:
         t = np.atleast_1d(np.asarray(times, dtype=np.float64))
-        return compose(corrections.at(t), compose(placement, slam_pose_at(t)))
+        return compose(interpolate_se2(chain.stamps, corrections, t), compose(placement, slam_pose_at(t)))
 
     return pose_at
+
+
+def interpolate_se2(stamps: FloatArray, poses: FloatArray, times: FloatArray) -> FloatArray:
+    """Poses (K, 3) given at increasing ``stamps`` (K,) interpolated at ``times`` (M,) → (M, 3) on
+    SE(2): from the pose before each time, the share of the constant-twist motion to the pose
+    after it that the time has reached (times outside the stamps take the end poses)."""
+    t = np.atleast_1d(np.asarray(times, dtype=np.float64))
+    poses = np.asarray(poses, dtype=np.float64).reshape(-1, 3)
+    if len(poses) == 1:
+        return np.repeat(poses, len(t), axis=0)
+    before = np.clip(np.searchsorted(stamps, t, side="right") - 1, 0, len(stamps) - 2)
+    span = stamps[before + 1] - stamps[before]
+    share = np.clip((t - stamps[before]) / np.where(span > 0, span, 1.0), 0.0, 1.0)
+    twists = log_pose(relative(poses[:-1], poses[1:]))
+    return compose(poses[before], exp_twist(twists[before] * share[:, None]))
 
 
 def merged_grid(rover_maps: Sequence[RoverMap], joint: JointGraph) -> OccupancyGrid:

@@ -393,33 +393,44 @@ REBUILD_CORRECTION_M = 0.005
 
 def rebuilt_cloud(rover: RoverMap, joint: JointGraph, placement: FloatArray) -> Cloud:
     """The rover's cloud in the survey frame as its corrected trajectory places it: each point is
-    moved by the joint graph's correction (survey ← rigidly placed survey frame) at the rover's
-    scan pose nearest to it in the plane — the pose it was seen from for the vertical lidar's
-    sweep, which makes up the walls — or the cloud moved rigidly (eq. 9) when the graph left the
-    rover where it was. Building the cloud again from every sample with the corrected poses
-    (eq. 2–4) gave the same wall RMSE within 0.2 cm in every built-in world and cost most of the
-    merge (new-building ×3: 2.2 of 7.0 s CPU; docs/team.md)."""
+    moved by the joint graph's correction (survey ← rigidly placed survey frame) at the mean time
+    of the samples behind it, interpolated on SE(2) between the graph's nodes around that time
+    (``JointGraph.correction_at``) — or, for a cloud without times, at the rover's scan pose
+    nearest to it in the plane; the cloud is moved rigidly (eq. 9) when the graph left the rover
+    where it was. Building the cloud again from every sample with the corrected poses (eq. 2–4)
+    gave the same wall RMSE within 0.2 cm in every built-in world and cost most of the merge
+    (new-building ×3: 2.2 of 7.0 s CPU; docs/team.md)."""
     from roverscan.cloud.build import Cloud
 
     cloud = rover.cloud
     if joint.largest_correction_m(rover.rover_id) < REBUILD_CORRECTION_M or len(cloud.points) == 0:
         return transform_cloud(cloud, placement)
-    placed = compose(placement, rover.slam.poses)
-    # Per scan pose: its map frame's pose in the survey frame after the graph (correction ⊕ placement).
-    corrected = joint.pose_at(rover.rover_id)(rover.slam.stamps)
-    moved_frame = compose(compose(corrected, inverse(placed)), placement)
-    nearest = _nearest_pose(rover.slam.poses[:, :2], cloud.points[:, :2])
+    if cloud.stamps is not None:
+        frames = compose(joint.correction_at(rover.rover_id, cloud.stamps), placement)
+    else:
+        placed = compose(placement, rover.slam.poses)
+        # Per scan pose: its map frame's pose in the survey frame after the graph (correction ⊕ placement).
+        corrected = joint.pose_at(rover.rover_id)(rover.slam.stamps)
+        moved_frame = compose(compose(corrected, inverse(placed)), placement)
+        frames = moved_frame[_nearest_pose(rover.slam.poses[:, :2], cloud.points[:, :2])]
     points = cloud.points.copy()
-    points[:, :2] = transform_points(moved_frame[nearest], cloud.points[:, :2])
+    points[:, :2] = transform_points(frames, cloud.points[:, :2])
     view = None
     if cloud.view is not None:
         # The directions towards the lidar turn by each point's own correction, without translation.
-        turn = moved_frame[nearest].copy()
+        turn = frames.copy()
         turn[:, :2] = 0.0
         view = cloud.view.copy()
         view[:, :2] = transform_points(turn, cloud.view[:, :2])
     moved = Cloud(
-        points, cloud.source, cloud.sample_counts, cloud.voxel_m, cloud.raw_samples, view, cloud.range_sigma_m
+        points,
+        cloud.source,
+        cloud.sample_counts,
+        cloud.voxel_m,
+        cloud.raw_samples,
+        view,
+        cloud.range_sigma_m,
+        cloud.stamps,
     )
     joint.rebuilt_clouds[rover.rover_id] = moved
     return moved
