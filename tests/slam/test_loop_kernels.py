@@ -50,3 +50,24 @@ def test_compiled_unclosed_path_equals_scipys_dijkstra() -> None:
         reference = dijkstra(graph, directed=False, indices=node)
         np.testing.assert_allclose(compiled, reference, rtol=1e-12, atol=1e-12)
         assert compiled.max() > 5.0  # the far end of the chain is metres away
+
+
+def test_compiled_likelihood_field_equals_the_distance_transform_one(monkeypatch: pytest.MonkeyPatch) -> None:
+    """loop_kernels.gaussian_field (one cell's field laid at every return's cell, the largest kept):
+    the field of cv2's distance transform bit for bit wherever that is above 1e-7 (within 6σ of a
+    return), at most ~1e-8 elsewhere, on the same grid with the same origin — fine and coarse."""
+    rng = np.random.default_rng(5)
+    angles = rng.uniform(-np.pi, np.pi, 400)
+    ranges = rng.uniform(0.5, 6.0, 400)
+    points = np.stack([ranges * np.cos(angles), ranges * np.sin(angles)], axis=-1)
+    for res, sigma in ((0.1, 0.1), (0.3, 0.3)):
+        monkeypatch.setattr(loop_kernels, "AVAILABLE", True)
+        field, origin = loops._likelihood_field(points, res, sigma, 1.5)
+        monkeypatch.setattr(loop_kernels, "AVAILABLE", False)
+        reference, reference_origin = loops._likelihood_field(points, res, sigma, 1.5)
+        np.testing.assert_array_equal(origin, reference_origin)
+        assert field.shape == reference.shape and field.dtype == np.float32
+        near = reference > 1e-7
+        np.testing.assert_array_equal(field[near], reference[near])
+        assert np.abs(field - reference).max() < 1e-7
+        assert near.mean() > 0.2 and (~near).mean() > 0.1  # both kinds of cells are there

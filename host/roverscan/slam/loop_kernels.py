@@ -112,11 +112,41 @@ def _unclosed_path(steps: FloatArray, loop_first: IntArray, loop_second: IntArra
     return distance
 
 
+def _gaussian_field(
+    cells: NDArray[np.intp], rows: int, cols: int, kernel: NDArray[np.float32]
+) -> NDArray[np.float32]:
+    """A likelihood field on a rows × cols grid as the largest, cell by cell, of ``kernel`` (a
+    (2R + 1)² field of one occupied cell at its centre) laid at every occupied cell of ``cells``
+    (N, 2: column, row); 0 farther than R cells from all of them. With a kernel that falls with the
+    distance, the field's value is the kernel's at the nearest occupied cell."""
+    radius = kernel.shape[0] // 2
+    width = kernel.shape[0]
+    field = np.zeros((rows, cols), dtype=np.float32)
+    done = np.zeros((rows, cols), dtype=np.bool_)
+    for k in range(cells.shape[0]):
+        c = cells[k, 0]
+        r = cells[k, 1]
+        if done[r, c]:
+            continue
+        done[r, c] = True
+        for a in range(width):
+            rr = r - radius + a
+            if rr < 0 or rr >= rows:
+                continue
+            for b in range(width):
+                cc = c - radius + b
+                if 0 <= cc < cols and kernel[a, b] > field[rr, cc]:
+                    field[rr, cc] = kernel[a, b]
+    return field
+
+
 if AVAILABLE:
     from numba import njit
 
     _scan_normals = njit(cache=True, nogil=True)(_scan_normals)
     _unclosed_path = njit(cache=True, nogil=True)(_unclosed_path)
+    _gaussian_field = njit(cache=True, nogil=True)(_gaussian_field)
 
 scan_normals = _scan_normals
 unclosed_path = _unclosed_path
+gaussian_field = _gaussian_field

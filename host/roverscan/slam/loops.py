@@ -20,6 +20,8 @@ the directions it can see.
 
 from __future__ import annotations
 
+import functools
+import math
 from dataclasses import dataclass
 from typing import Any
 
@@ -55,6 +57,8 @@ _COARSE_EXCLUSION_M = 1.0
 # 0.279 → 0.277°, loops 0.0279 → 0.0267 m mean (max 0.0341 → 0.0315 m), with 31–42 loops accepted
 # instead of 46–55 (the coarse peak's ambiguity check refuses more).
 _COARSE_FIRST_ABOVE_M = 1.0
+# The compiled likelihood field reaches this many σ from each return (e^−18 ≈ 1.5·10⁻⁸ there).
+_FIELD_RADIUS_SIGMAS = 6.0
 
 
 # Points bucketed in square cells for the compiled nearest-point search (see _cell_index).
@@ -114,10 +118,9 @@ class Submap:
         known (:func:`scan_normals` of each keyframe, moved rigidly), else estimated here from
         the points' nearest neighbours (unordered points, an occupancy grid's cells)."""
         self.settings = settings
-        self.field, self.origin = _likelihood_field(
-            points, settings.field_resolution_m, settings.field_sigma_m, settings.window_m + 0.5
-        )
-        self._field_origin = (float(self.origin[0]), float(self.origin[1]))
+        # The fine likelihood field is made on the first fine search: a candidate searched coarse
+        # first and refused there (a low or ambiguous coarse peak) never reads it.
+        self._field: tuple[NDArray[np.float32], FloatArray] | None = None
         self._coarse: tuple[float, NDArray[np.float32], tuple[float, float]] | None = None
         self.points = np.ascontiguousarray(points, dtype=np.float64)
         self._tree: cKDTree | None = None
@@ -126,6 +129,28 @@ class Submap:
         self._given_normals = normals
         self._normals: FloatArray | None = None
         self._cells: _CellIndex | str | None = "pending"
+
+    @property
+    def field(self) -> NDArray[np.float32]:
+        """The likelihood field of the submap's points (rows y, columns x; made on first use)."""
+        return self._fine_field()[0]
+
+    @property
+    def origin(self) -> FloatArray:
+        """The field's origin (x, y of its first cell's corner)."""
+        return self._fine_field()[1]
+
+    @property
+    def _field_origin(self) -> tuple[float, float]:
+        origin = self._fine_field()[1]
+        return float(origin[0]), float(origin[1])
+
+    def _fine_field(self) -> tuple[NDArray[np.float32], FloatArray]:
+        if self._field is None:
+            s = self.settings
+            margin = s.window_m + 0.5
+            self._field = _likelihood_field(self.points, s.field_resolution_m, s.field_sigma_m, margin)
+        return self._field
 
     @property
     def normals(self) -> FloatArray:
@@ -347,10 +372,35 @@ def _likelihood_field(
     origin = points.min(axis=0) - margin
     size = np.ceil((points.max(axis=0) + margin - origin) / res).astype(int) + 1
     cells = np.floor((points - origin) / res).astype(np.intp)
+    if loop_kernels.AVAILABLE:
+        # One occupied cell's field laid at every occupied cell, the largest value kept: the same
+        # field within _FIELD_RADIUS_SIGMAS σ of the returns (the transform's distance to a set is
+        # its least distance to any member), 0 beyond, in one compiled pass over the returns
+        # instead of a transform and an exponential of every cell (ACES: 0.9 → 0.2 ms a field).
+        kernel = _field_kernel(res, sigma)
+        return loop_kernels.gaussian_field(cells, int(size[1]), int(size[0]), kernel), origin
     occupied = np.full((size[1], size[0]), 255, dtype=np.uint8)
     occupied[cells[:, 1], cells[:, 0]] = 0
+    return _gaussian_of_distance(occupied, res, sigma), origin
+
+
+def _gaussian_of_distance(occupied: NDArray[np.uint8], res: float, sigma: float) -> NDArray[np.float32]:
+    """exp(−d²/2σ²) of every cell's distance d to the nearest zero cell of ``occupied``
+    (cv2's 5 × 5 mask distance transform)."""
     distance = cv2.distanceTransform(occupied, cv2.DIST_L2, 5) * res
-    return np.exp(-0.5 * (distance / sigma) ** 2).astype(np.float32), origin
+    return np.exp(-0.5 * (distance / sigma) ** 2).astype(np.float32)
+
+
+@functools.lru_cache(maxsize=8)
+def _field_kernel(res: float, sigma: float) -> NDArray[np.float32]:
+    """The likelihood field of one occupied cell reaching _FIELD_RADIUS_SIGMAS σ from it, made as
+    a whole field is (:func:`_gaussian_of_distance`), for loop_kernels.gaussian_field."""
+    radius = math.ceil(_FIELD_RADIUS_SIGMAS * sigma / res)
+    occupied = np.full((2 * radius + 1, 2 * radius + 1), 255, dtype=np.uint8)
+    occupied[radius, radius] = 0
+    kernel = _gaussian_of_distance(occupied, res, sigma)
+    kernel.flags.writeable = False
+    return kernel
 
 
 def _rotation_peak(
