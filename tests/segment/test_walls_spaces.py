@@ -79,3 +79,41 @@ def test_a_long_space_ends_where_its_cells_do_not_at_its_percentiles() -> None:
     assert abs(lo - 0.025) < 1e-9 and abs(hi - 54.975) < 1e-9
     lo, hi = space.edges_along(np.array([0.0, 1.0]))  # the door's cells are not the corridor's edge
     assert abs(lo - 0.025) < 1e-9 and abs(hi - 2.375) < 1e-9
+
+
+def _corridor_seen_by_two_rovers() -> tuple[np.ndarray, float, list[np.ndarray]]:
+    """A 20 x 2.5 m corridor (walls 0.15 m, pillars 0.25 m proud of its north wall every 6 m) on a
+    0.05 m map, surveyed by two rovers driving at each other along it and stopping 1 m apart;
+    each rover's lidar saw the other's scanner column (0.05 m round) along its path and where it
+    stopped, which the map holds as occupied cells."""
+    res = 0.05
+    prob = np.full((int(3.1 / res), int(20.6 / res)), 0.5, dtype=np.float32)
+    rows, cols = np.indices(prob.shape)
+    x, y = (cols + 0.5) * res - 0.3, (rows + 0.5) * res - 0.3
+    prob[(x > -0.15) & (x < 20.15) & (y > -0.15) & (y < 2.65)] = 0.95
+    prob[(x > 0.0) & (x < 20.0) & (y > 0.0) & (y < 2.5)] = 0.05
+    for px in np.arange(3.0, 20.0, 6.0):
+        prob[(abs(x - px) < 0.2) & (y > 2.25) & (y < 2.5)] = 0.95
+    r1 = np.column_stack([np.linspace(1.0, 9.4, 200), np.full(200, 1.2)])
+    r2 = np.column_stack([np.linspace(19.0, 10.4, 200), np.full(200, 1.3)])
+    for path in (r1, r2):
+        for cx, cy in np.vstack([path[::6], path[-1:]]):
+            prob[np.hypot(x - cx, y - cy) < 0.06] = 0.9
+    return prob, res, [r1, r2]
+
+
+def test_other_rovers_seen_on_their_paths_do_not_split_a_corridor() -> None:
+    prob, res, paths = _corridor_seen_by_two_rovers()
+    origin = (-0.3, -0.3)
+    # Taken as walls, the rovers' bodies narrow the corridor beside the pillars to less than a
+    # door's width, and the paths lie on them: no space the rovers entered, no corridor.
+    assert [s.name for s in find_spaces(prob, res, origin, paths[0], paths_xy=[])] == ["unentered-1"]
+    spaces = find_spaces(prob, res, origin, paths[0], paths_xy=paths)
+    assert [s.name for s in spaces] == ["corridor"]
+    cells = spaces[0].cells_xy
+    # Its cells reach the true walls and no farther: the paths free only the rovers' footprints.
+    assert cells[:, 0].min() > 0.0 and cells[:, 0].max() < 20.0
+    assert cells[:, 1].min() > 0.0 and cells[:, 1].max() < 2.5
+    assert abs(spaces[0].area_m2 - (50.0 - 4 * 0.4 * 0.25)) < 1.0
+    lo, hi = spaces[0].edges_along(np.array([1.0, 0.0]))
+    assert lo < 0.1 and hi > 19.9

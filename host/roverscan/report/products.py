@@ -121,7 +121,11 @@ def write_survey_products(
             if len(points)
             else []
         )
-        spaces = find_spaces(grid.probabilities, grid.resolution, grid.origin, trajectory[:, :2])
+        # A space any rover entered is measured; named in the order the reference rover entered
+        # its spaces, then the others' in theirs.
+        others = [t[:, :2] for rover, t in survey.trajectories.items() if rover != survey.reference]
+        entering = np.vstack([trajectory[:, :2], *others])
+        spaces = find_spaces(grid.probabilities, grid.resolution, grid.origin, entering, paths_xy=paths)
         space_dims = measure_spaces(spaces, segmentation, walls)
         openings = place_openings(walls)
         opening_dims = opening_measurements(openings)

@@ -1,5 +1,9 @@
 """Spaces (rooms, corridors) from the 2D occupancy map.
 
+0. Every cell a rover's body covered while driving (within ``driven_radius_m`` of any rover's
+   path) is free floor, whatever the map says: the occupied cells there are the other rovers'
+   bodies, which each rover's lidar saw moving along their paths and, at a meeting, standing
+   face to face, and which would otherwise close the corridor between them like a door.
 1. Free cells (probability of occupancy below ``free_below``) away from every occupied cell by
    more than ``door_close_m`` are the spaces' cores: a door or any gap up to twice that wide is
    closed, so each room's core is separate from the corridor's.
@@ -17,12 +21,14 @@ mark free cells, wall points occupied ones.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
 
+from roverscan.segment.paths import FOOTPRINT_RADIUS_M, MAX_PATH_STEP_M, densified
 from roverscan.segment.planes import PlaneKind, Segmentation
 
 FloatArray = NDArray[np.float64]
@@ -37,6 +43,8 @@ class SpaceParams:
     door_close_m: float = 0.55
     min_area_m2: float = 2.0
     corridor_aspect: float = 3.0
+    driven_radius_m: float = FOOTPRINT_RADIUS_M  # a rover's body about its path (segment.paths)
+    max_path_step_m: float = MAX_PATH_STEP_M
 
 
 @dataclass
@@ -118,8 +126,13 @@ def find_spaces(
     origin_xy: tuple[float, float],
     trajectory_xy: FloatArray | None = None,
     params: SpaceParams | None = None,
+    paths_xy: Sequence[FloatArray] | None = None,
 ) -> list[Space]:
-    """The spaces of an occupancy map (rows along y, columns along x), named; see the module text."""
+    """The spaces of an occupancy map (rows along y, columns along x), named; see the module text.
+
+    ``trajectory_xy`` names the spaces (the order they were entered in); ``paths_xy`` are every
+    rover's paths in the map's frame, whose cells are free (step 0), by default the trajectory.
+    """
     from scipy import ndimage
 
     p = params or SpaceParams()
@@ -128,6 +141,11 @@ def find_spaces(
         return []
     free = prob < p.free_below
     occupied = prob > p.occupied_above
+    if paths_xy is None:
+        paths_xy = [] if trajectory_xy is None else [trajectory_xy]
+    driven = driven_cells(prob.shape, resolution_m, origin_xy, paths_xy, p)
+    free |= driven
+    occupied &= ~driven
     clearance = ndimage.distance_transform_edt(~occupied) * resolution_m
     cores, count = ndimage.label(free & (clearance > p.door_close_m))
     if count == 0:
@@ -177,6 +195,29 @@ def find_spaces(
     for n, (_, _, cells) in enumerate(unentered, start=1):
         named.append(Space(f"unentered-{n}", cells, resolution_m, False, None))
     return named
+
+
+def driven_cells(
+    shape: tuple[int, ...],
+    resolution_m: float,
+    origin_xy: tuple[float, float],
+    paths_xy: Sequence[FloatArray],
+    params: SpaceParams | None = None,
+) -> NDArray[np.bool_]:
+    """The cells (rows along y, columns along x) within ``driven_radius_m`` of any rover's path
+    (``segment.paths``), the distance taken between cell centres."""
+    from scipy import ndimage
+
+    p = params or SpaceParams()
+    path = densified(paths_xy, 0.5 * resolution_m, p.max_path_step_m)
+    on_path = np.zeros(shape[:2], dtype=bool)
+    col = np.floor((path[:, 0] - origin_xy[0]) / resolution_m).astype(np.int64)
+    row = np.floor((path[:, 1] - origin_xy[1]) / resolution_m).astype(np.int64)
+    inside = (row >= 0) & (row < on_path.shape[0]) & (col >= 0) & (col < on_path.shape[1])
+    on_path[row[inside], col[inside]] = True
+    if not on_path.any():
+        return on_path
+    return np.asarray(ndimage.distance_transform_edt(~on_path) * resolution_m <= p.driven_radius_m)
 
 
 def _aspect(cells: FloatArray) -> float:
