@@ -71,3 +71,33 @@ def test_compiled_likelihood_field_equals_the_distance_transform_one(monkeypatch
         np.testing.assert_array_equal(field[near], reference[near])
         assert np.abs(field - reference).max() < 1e-7
         assert near.mean() > 0.2 and (~near).mean() > 0.1  # both kinds of cells are there
+
+
+def test_compiled_rotation_peaks_equal_one_rotation_at_a_time() -> None:
+    """kernels.correlation_peaks (every rotation's scores and peak in one call): the same tops, poses
+    and best scores elsewhere as kernels.cell_correlation and loops._rotation_peak rotation by
+    rotation (cv2.minMaxLoc's first maximum), also on a field where every score ties at 0."""
+    from roverscan.slam import kernels
+
+    rng = np.random.default_rng(3)
+    angles = np.radians(np.linspace(-90, 90, 181))
+    ranges = np.minimum(
+        np.where(np.abs(angles) < 0.7, 4.0 / np.cos(angles), 2.5 / np.maximum(np.abs(np.sin(angles)), 1e-3)),
+        10.0,
+    )
+    scan = np.stack([ranges * np.cos(angles), ranges * np.sin(angles)], axis=-1)
+    field, origin = loops._likelihood_field(scan + rng.normal(scale=0.01, size=scan.shape), 0.1, 0.1, 1.5)
+    origin_xy = (float(origin[0]), float(origin[1]))
+    guess = np.array([0.13, -0.21, 0.04])
+    for grid in (field, np.zeros_like(field)):
+        for half, steps, exclusion in ((6, 2, 3), (20, 7, 3), (0, 0, 1)):
+            compiled = loops._compiled_peaks(scan, guess, 0.035, steps, grid, origin_xy, 0.1, half, exclusion)
+            for k, (top, pose, elsewhere) in zip(range(-steps, steps + 1), compiled, strict=True):
+                yaw = guess[2] + k * 0.035
+                scores = kernels.cell_correlation(scan, 0.13, -0.21, yaw, grid, *origin_xy, 0.1, half)
+                ref_top, ref_pose, ref_elsewhere = loops._rotation_peak(
+                    scores, guess, yaw, 0.1, half, exclusion
+                )
+                assert top == ref_top and elsewhere == ref_elsewhere
+                np.testing.assert_array_equal(pose, ref_pose)
+    assert max(p[0] for p in loops._compiled_peaks(scan, guess, 0.035, 7, field, origin_xy, 0.1, 20, 3)) > 0.5

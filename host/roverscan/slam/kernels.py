@@ -917,6 +917,60 @@ def _cell_correlation(
     return scores
 
 
+def _correlation_peaks(
+    scan: FloatArray,
+    x: float,
+    y: float,
+    first_yaw: float,
+    angle_step: float,
+    steps: int,
+    field: NDArray[np.float32],
+    origin_x: float,
+    origin_y: float,
+    resolution: float,
+    half: int,
+    exclusion: int,
+) -> tuple[FloatArray, NDArray[np.int64], NDArray[np.int64], FloatArray]:
+    """:func:`_cell_correlation` at every rotation first_yaw + k·angle_step (k = −steps … steps)
+    and, per rotation, what loops._rotation_peak takes from its scores: the top score, its column
+    and row (the first in row-major order, as cv2.minMaxLoc finds it) and the best score outside
+    ±``exclusion`` cells of it."""
+    count = 2 * steps + 1
+    tops = np.empty(count)
+    cols = np.empty(count, dtype=np.int64)
+    rows = np.empty(count, dtype=np.int64)
+    elsewhere = np.empty(count)
+    for k in range(count):
+        yaw = first_yaw + (k - steps) * angle_step
+        scores = _cell_correlation(scan, x, y, yaw, field, origin_x, origin_y, resolution, half)
+        size = scores.shape[0]
+        best = scores[0, 0]
+        best_row = 0
+        best_col = 0
+        for a in range(size):
+            for b in range(size):
+                if scores[a, b] > best:
+                    best = scores[a, b]
+                    best_row = a
+                    best_col = b
+        rest = np.float32(0.0)
+        first = True
+        for a in range(size):
+            for b in range(size):
+                if abs(a - best_row) <= exclusion and abs(b - best_col) <= exclusion:
+                    value = np.float32(0.0)
+                else:
+                    value = scores[a, b]
+                if first or value > rest:
+                    rest = value
+                    first = False
+        tops[k] = best
+        cols[k] = best_col
+        rows[k] = best_row
+        elsewhere[k] = rest
+    return tops, cols, rows, elsewhere
+
+
 if AVAILABLE:
     # Compiled in dependency order: the level loop calls the compiled Hessian and wrap.
     _hessian = njit(cache=True, nogil=True)(_hessian)
@@ -939,6 +993,7 @@ if AVAILABLE:
     _loop_icp = njit(cache=True, nogil=True)(_loop_icp)
     _point_image = njit(cache=True, nogil=True)(_point_image)
     _cell_correlation = njit(cache=True, nogil=True)(_cell_correlation)
+    _correlation_peaks = njit(cache=True, nogil=True)(_correlation_peaks)
 hessian_kernel = _hessian
 update_cells = _update_cells
 max_pool = _max_pool
@@ -956,3 +1011,4 @@ refine_point_to_line = _refine_point_to_line
 loop_icp = _loop_icp
 point_image = _point_image
 cell_correlation = _cell_correlation
+correlation_peaks = _correlation_peaks

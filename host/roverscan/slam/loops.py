@@ -194,20 +194,20 @@ class Submap:
         exclusion = int(np.ceil(s.peak_exclusion_m / res))
         peaks: list[tuple[float, FloatArray, float]] = []  # per rotation: top, its pose, best elsewhere
         scan = np.ascontiguousarray(scan, dtype=np.float64)
-        for k in range(-steps, steps + 1):
-            yaw = guess[2] + k * s.angle_step_rad
-            scores: NDArray[np.floating[Any]]
-            if kernels.AVAILABLE and half <= _POINTWISE_MAX_HALF_CELLS:
-                scores = kernels.cell_correlation(
-                    scan, float(guess[0]), float(guess[1]), yaw, self.field, *self._field_origin, res, half
-                )
-            else:
+        if kernels.AVAILABLE and half <= _POINTWISE_MAX_HALF_CELLS:
+            # Every rotation's scores and peak in one compiled call (the same numbers).
+            peaks = _compiled_peaks(
+                scan, guess, s.angle_step_rad, steps, self.field, self._field_origin, res, half, exclusion
+            )
+        else:
+            for k in range(-steps, steps + 1):
+                yaw = guess[2] + k * s.angle_step_rad
                 template, col, row = self._point_image(scan, np.array([guess[0], guess[1], yaw]))
                 r0, r1 = row - half, row + template.shape[0] + half
                 c0, c1 = col - half, col + template.shape[1] + half
                 window_field = self._field_window(r0, r1, c0, c1)
                 scores = cv2.matchTemplate(window_field, template, cv2.TM_CCORR) / len(scan)
-            peaks.append(_rotation_peak(scores, guess, yaw, res, half, exclusion))
+                peaks.append(_rotation_peak(scores, guess, yaw, res, half, exclusion))
         if not peaks:
             return guess.copy(), 0.0, 0.0
         return _best_and_runner_up(peaks, s.peak_exclusion_m)
@@ -228,16 +228,15 @@ class Submap:
         steps = round(window_rad / self.settings.angle_step_rad)
         exclusion = int(np.ceil(_COARSE_EXCLUSION_M / res))
         scan = np.ascontiguousarray(scan, dtype=np.float64)
-        peaks: list[tuple[float, FloatArray, float]] = []
-        for k in range(-steps, steps + 1):
-            yaw = guess[2] + k * self.settings.angle_step_rad
-            if kernels.AVAILABLE:
-                scores = kernels.cell_correlation(
-                    scan, float(guess[0]), float(guess[1]), yaw, field, *origin_xy, res, half
-                )
-            else:
+        step = self.settings.angle_step_rad
+        if kernels.AVAILABLE:
+            peaks = _compiled_peaks(scan, guess, step, steps, field, origin_xy, res, half, exclusion)
+        else:
+            peaks = []
+            for k in range(-steps, steps + 1):
+                yaw = guess[2] + k * step
                 scores = _pointwise_scores(scan, guess, yaw, field, origin_xy, res, half)
-            peaks.append(_rotation_peak(scores, guess, yaw, res, half, exclusion))
+                peaks.append(_rotation_peak(scores, guess, yaw, res, half, exclusion))
         return _best_and_runner_up(peaks, _COARSE_EXCLUSION_M)
 
     def _point_image(self, scan: FloatArray, pose: FloatArray) -> tuple[NDArray[np.float32], int, int]:
@@ -413,6 +412,46 @@ def _rotation_peak(
     pose = np.array([guess[0] + (col - half) * res, guess[1] + (row - half) * res, yaw])
     scores[max(row - exclusion, 0) : row + exclusion + 1, max(col - exclusion, 0) : col + exclusion + 1] = 0
     return float(top), pose, float(scores.max())
+
+
+def _compiled_peaks(
+    scan: FloatArray,
+    guess: FloatArray,
+    angle_step: float,
+    steps: int,
+    field: NDArray[np.float32],
+    origin: tuple[float, float],
+    res: float,
+    half: int,
+    exclusion: int,
+) -> list[tuple[float, FloatArray, float]]:
+    """:func:`_rotation_peak` of ``kernels.cell_correlation``'s scores at every rotation
+    guess + k·angle_step (k = −steps … steps), all of them in one compiled call
+    (``kernels.correlation_peaks``): the same peaks without a Python round per rotation."""
+    tops, cols, rows, elsewhere = kernels.correlation_peaks(
+        scan,
+        float(guess[0]),
+        float(guess[1]),
+        float(guess[2]),
+        angle_step,
+        steps,
+        field,
+        *origin,
+        res,
+        half,
+        exclusion,
+    )
+    peaks = []
+    for i, k in enumerate(range(-steps, steps + 1)):
+        pose = np.array(
+            [
+                guess[0] + (int(cols[i]) - half) * res,
+                guess[1] + (int(rows[i]) - half) * res,
+                guess[2] + k * angle_step,
+            ]
+        )
+        peaks.append((float(tops[i]), pose, float(elsewhere[i])))
+    return peaks
 
 
 def _best_and_runner_up(
