@@ -7,7 +7,9 @@ driving or turning is not smeared. The steps, as in ``roverscan.cloud.transforms
 1. horizontal samples → S_1, vertical samples → S_2T (eq. 2), both in the horizontal-lidar frame;
 2. S_C = S_1 ∪ S_2T (eq. 3) → base_link through the horizontal lidar's mount;
 3. base_link → map with the pose at each sample's time (eq. 4);
-4. voxel downsampling, averaging the points of each voxel per source lidar.
+4. while the rover stands still, each lidar's repeated sweeps combined per beam direction
+   (``roverscan.cloud.standstill``);
+5. voxel downsampling, averaging the points of each voxel per source lidar.
 """
 
 from __future__ import annotations
@@ -20,6 +22,7 @@ from pathlib import Path
 import numpy as np
 from numpy.typing import NDArray
 
+from roverscan.cloud.standstill import StandstillParams, combine_runs, standstill_runs
 from roverscan.cloud.transforms import (
     base_to_map,
     horizontal_points,
@@ -55,6 +58,9 @@ BEST_OF_CELL_M = 0.025
 # Samples within this factor of the lidar's near-range σ count as precise (0.5 mm → 2 mm).
 PRECISE_SIGMA_FACTOR = 4.0
 
+# Repeated sweeps while the rover stands still are combined per beam direction (None: not).
+STANDSTILL: StandstillParams | None = StandstillParams()
+
 # Colours written to PLY files per source lidar (RGB, 0–1).
 SOURCE_COLOURS = np.array([[0.85, 0.25, 0.20], [0.20, 0.45, 0.85]])
 
@@ -63,7 +69,8 @@ SOURCE_COLOURS = np.array([[0.85, 0.25, 0.20], [0.20, 0.45, 0.85]])
 class Cloud:
     """A point cloud in the map frame with the source lidar of every point.
 
-    ``sample_counts[i]`` is how many lidar samples were averaged into point i; ``raw_samples`` is
+    ``sample_counts[i]`` is how many lidar samples were averaged into point i (a standstill's
+    repeated sweeps of one beam direction count as all their samples); ``raw_samples`` is
     the number of valid samples before downsampling; ``voxel_m`` is 0 when not downsampled.
     """
 
@@ -76,7 +83,8 @@ class Cloud:
     # surface was seen from), or None when not known.
     view: FloatArray | None = None
     # (N,) the mean datasheet range σ (LidarSpec) of the samples behind each point, or None when
-    # not known: 0.5 mm for a surface the lidar measured from near, 1 % of the range beyond.
+    # not known: 0.5 mm for a surface the lidar measured from near, 1 % of the range beyond; a
+    # standstill's sweeps combined per beam direction count at σ / √n (``cloud.standstill``).
     range_sigma_m: FloatArray | None = None
     # (N,) the mean time (s) of the samples behind each point, or None when not known: a
     # trajectory corrected after the cloud was built moves each point by its correction then.
@@ -160,10 +168,10 @@ def _scan_samples(
     scans: Sequence[LaserScan],
     to_lidar_frame: Callable[[FloatArray, FloatArray], FloatArray],
     spec: LidarSpec,
-) -> tuple[list[FloatArray], list[FloatArray], list[FloatArray], list[FloatArray]]:
+) -> tuple[list[FloatArray], ...]:
     """Each scan's valid samples and the lidar's origin (both in the horizontal lidar's frame),
-    their times and their range noise (1 σ)."""
-    points, origins, times, sigmas = [], [], [], []
+    their times, their range noise (1 σ), their ranges and their angles."""
+    points, origins, times, sigmas, ranges, angles = [], [], [], [], [], []
     for scan in scans:
         ok = scan.valid
         if not ok.any():
@@ -172,7 +180,13 @@ def _scan_samples(
         origins.append(to_lidar_frame(np.zeros(int(ok.sum())), scan.angles[ok]))
         times.append(scan.sample_times[ok])
         sigmas.append(spec.range_sigma(scan.ranges[ok]))
-    return points, origins, times, sigmas
+        ranges.append(np.asarray(scan.ranges[ok], dtype=np.float64))
+        angles.append(np.asarray(scan.angles[ok], dtype=np.float64))
+    return points, origins, times, sigmas, ranges, angles
+
+
+def _scan_index(parts: Sequence[FloatArray]) -> NDArray[np.int64]:
+    return np.repeat(np.arange(len(parts), dtype=np.int64), [len(p) for p in parts])
 
 
 def build_cloud(
@@ -182,6 +196,7 @@ def build_cloud(
     voxel_m: float = 0.02,
     progress: ProgressCallback | None = None,
     best_of_cell_m: float = BEST_OF_CELL_M,
+    standstill: StandstillParams | None = STANDSTILL,
 ) -> Cloud:
     """Build one rover's map-frame cloud from both lidars, each sample placed with its own pose.
 
@@ -189,6 +204,9 @@ def build_cloud(
     interpolated from the SLAM trajectory; samples whose pose is not finite are dropped.
     Where a surface was seen from near and from far, only its best measurements are kept
     (``best_measurements`` on cells of ``best_of_cell_m``; ≤ 0 keeps every sample).
+    While the rover stands still, each lidar's repeated sweeps are combined per beam direction
+    (``roverscan.cloud.standstill``; ``standstill=None`` keeps every sample): one sample per
+    direction with its reduced range σ, standing for the samples behind it.
     ``voxel_m`` ≤ 0 keeps every sample. ``progress(label, fraction)`` is told how far the build is.
     """
     label = f"cloud {streams.rover_id}"
@@ -197,10 +215,10 @@ def build_cloud(
     def vertical(r: FloatArray, a: FloatArray) -> FloatArray:
         return vertical_points_in_horizontal_frame(r, a, vmount)
 
-    h_points, h_origins, h_times, h_sigmas = _scan_samples(
+    h_points, h_origins, h_times, h_sigmas, h_ranges, h_angles = _scan_samples(
         streams.horizontal_scans, horizontal_points, rover.horizontal_lidar.spec
     )  # S_1
-    v_points, v_origins, v_times, v_sigmas = _scan_samples(
+    v_points, v_origins, v_times, v_sigmas, v_ranges, v_angles = _scan_samples(
         streams.vertical_scans, vertical, rover.vertical_lidar.spec
     )  # S_2T, eq. 2
     if progress:
@@ -241,13 +259,43 @@ def build_cloud(
     origins = base_to_map(origins[has_pose], poses[has_pose])
     sigmas = sigmas[has_pose]
     times = times[has_pose]
+    weights = np.ones(len(in_map), np.int64)
+    if standstill is not None:
+        # Each lidar's standstills are found on its own scans; a run is one lidar's.
+        scan_of = np.concatenate([_scan_index(h_points), len(h_points) + _scan_index(v_points)])
+        h_runs = standstill_runs(scan_of[:n_h], poses[:n_h], len(h_points), standstill)
+        v_runs = standstill_runs(scan_of[n_h:] - len(h_points), poses[n_h:], len(v_points), standstill)
+        v_runs = np.where(v_runs >= 0, v_runs + int(h_runs.max(initial=-1)) + 1, -1)
+        run = np.concatenate([h_runs, v_runs])[scan_of][has_pose]
+        still = run >= 0
+        if still.any():
+            merged = combine_runs(
+                run[still],
+                np.concatenate(h_angles + v_angles)[has_pose][still],
+                np.concatenate(h_ranges + v_ranges)[has_pose][still],
+                in_map[still],
+                origins[still],
+                times[still],
+                sigmas[still],
+                min(rover.horizontal_lidar.spec.near_sigma_m, rover.vertical_lidar.spec.near_sigma_m),
+                standstill,
+            )
+            first_of_run = np.zeros(int(run.max()) + 1, np.int64)
+            first_of_run[run[still][::-1]] = np.flatnonzero(still)[::-1]
+            move = ~still
+            in_map = np.concatenate([in_map[move], merged.points])
+            origins = np.concatenate([origins[move], merged.origins])
+            times = np.concatenate([times[move], merged.times])
+            sigmas = np.concatenate([sigmas[move], merged.sigmas])
+            source = np.concatenate([source[move], source[first_of_run[merged.runs]]])
+            weights = np.concatenate([weights[move], merged.counts])
     if best_of_cell_m > 0:
         precise = PRECISE_SIGMA_FACTOR * max(
             rover.horizontal_lidar.spec.near_sigma_m, rover.vertical_lidar.spec.near_sigma_m
         )
         best = best_measurements(in_map, origins, sigmas, precise, best_of_cell_m)
         in_map, source, origins, sigmas = in_map[best], source[best], origins[best], sigmas[best]
-        times = times[best]
+        times, weights = times[best], weights[best]
     towards = origins - in_map
     towards /= np.maximum(np.linalg.norm(towards, axis=1), 1e-9)[:, None]
     if progress:
@@ -256,12 +304,11 @@ def build_cloud(
         # Times relative to the first sample keep their mean's precision.
         t0 = float(times.min())
         pts, src, counts, values = voxel_downsample_with_values(
-            in_map, source, voxel_m, np.column_stack([towards, sigmas, times - t0])
+            in_map, source, voxel_m, np.column_stack([towards, sigmas, times - t0]), weights=weights
         )
         cloud = Cloud(pts, src, counts, voxel_m, raw_samples, values[:, :3], values[:, 3], values[:, 4] + t0)
     else:
-        ones = np.ones(len(in_map), np.int64)
-        cloud = Cloud(in_map, source, ones, 0.0, raw_samples, towards, sigmas, times)
+        cloud = Cloud(in_map, source, weights, 0.0, raw_samples, towards, sigmas, times)
     if progress:
         progress(label, 1.0)
     return cloud
