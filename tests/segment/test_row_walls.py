@@ -8,6 +8,7 @@ from roverscan.cloud.build import Cloud, PointSource
 from roverscan.measure.dimensions import measure_space
 from roverscan.segment.planes import (
     PlaneKind,
+    Segmentation,
     SegmentationParams,
     _Fragment,
     _refit_unambiguous,
@@ -166,12 +167,14 @@ def test_rows_taken_by_a_plane_at_the_scanner_s_height_are_row_walls() -> None:
     assert length is not None and abs(length - LENGTH) < 0.002
 
 
-def test_a_room_face_beside_a_door_measured_from_near_is_no_row_wall() -> None:
+def test_a_room_face_beside_a_door_measured_from_near_is_a_row_wall_along_the_whole_face() -> None:
     # The room behind the side wall y = 0 (its room face at y = -0.15) has a door at x 5.0-5.9:
     # from the doorway the horizontal lidar measures the face beside the door from near (a 1.2 m
     # run each side, σ 0.5 mm) and, farther along the room, the rest of that face from far
-    # (σ 3 cm). Each near run is a piece of that longer face, not a wall of its own; the end
-    # walls, whose lines carry on only past the corners, stay rows.
+    # (σ 3 cm). Each near run is a piece of that longer face, not a wall of its own: the row is
+    # the whole face on that side of the door, the piece with the farther returns along it
+    # (``extend_row_pieces``); the end walls, whose lines carry on only past the corners, stay
+    # rows of their own.
     base = corridor_cloud(end_sigma_m=0.0005)
     rng = np.random.default_rng(2)
     face_y = -0.15
@@ -186,9 +189,25 @@ def test_a_room_face_beside_a_door_measured_from_near_is_no_row_wall() -> None:
     cloud = Cloud(points, source, np.ones(len(points), np.int64), 0.02, len(points), None, sigma)
     segmentation = segment_planes(cloud)
     rows = [p for p in segmentation.planes if p.horizontal_row]
-    assert sorted(round(float(p.offset_m), 3) for p in rows) == [0.0, 12.0]
+    ends = sorted(round(float(p.offset_m), 3) for p in rows if abs(p.normal[0]) > 0.99)
+    assert ends == [0.0, 12.0]
+    faces = [p for p in rows if abs(p.normal[1]) > 0.99]
+    assert len(faces) == 2  # one each side of the door
+    for face in faces:
+        # Bounded by the whole face, labelled with its precise piece alone.
+        assert face.size_m[0] > 2.5
+        assert face.reach is not None and len(face.reach) > 0
+        index = next(i for i, plane in enumerate(segmentation.planes) if plane is face)
+        assert not np.any(segmentation.labels[face.reach] == index)
+        assert np.all(sigma[face.inliers] <= 0.001)
+        along = cloud.points[face.inliers, 0]
+        assert along.max() - along.min() < 1.25  # the 1.2 m precise piece
+        assert abs(abs(face.offset_m) - 0.15) < 0.015
     length = measure_space(segmentation, path_xy=PATH).value("length")
     assert length is not None and abs(length - LENGTH) < 0.002
+    # Refused as before when the pieces are not followed along the face.
+    refused = segment_planes(cloud, SegmentationParams(extend_row_pieces=False))
+    assert sorted(round(float(p.offset_m), 3) for p in refused.planes if p.horizontal_row) == [0.0, 12.0]
     # Without the continuation rule both pieces of the room face become row walls.
     pieces = segment_planes(cloud, SegmentationParams(max_row_continuation_m=np.inf))
     beside_door = [p for p in pieces.planes if p.horizontal_row and abs(p.normal[1]) > 0.99]
@@ -233,3 +252,118 @@ def test_a_plane_at_the_scanner_s_height_leaves_a_far_face_its_horizontal_return
     pulled = refit(with_source=False)
     assert len(pulled.fit) < n_h // 2
     assert abs(pulled.offset - face_y) > 0.01
+
+
+def test_a_precise_piece_of_a_face_seen_by_the_horizontal_lidar_alone_becomes_the_whole_face() -> None:
+    # A room face at y = 2 seen by the horizontal lidar only (the vertical lidar's scan plane ran
+    # parallel to it): precise returns (σ 0.5 mm) within 1.5 m of the doorway the rover came
+    # through, x 3–4 m, and farther returns (σ 3 cm across it) along the rest, x 0–3 and 4–7 m,
+    # which no plane took (the scanner-height plane's).
+    from roverscan.segment.planes import _row_walls
+
+    rng = np.random.default_rng(4)
+    near_x = np.arange(3.0, 4.0, 0.02)
+    far_x = np.concatenate([np.arange(0.0, 3.0, 0.02), np.arange(4.0, 7.0, 0.02)])
+    xy = np.vstack(
+        [
+            np.column_stack([near_x, np.full(len(near_x), 2.0)]),
+            np.column_stack([far_x, 2.0 + np.clip(rng.normal(0.0, 0.03, len(far_x)), -0.09, 0.09)]),
+        ]
+    )
+    points = np.column_stack([xy, np.full(len(xy), SCANNER_Z)])
+    precise = np.arange(len(near_x))
+    every = np.arange(len(points))
+    extendable = np.ones(len(points), dtype=bool)
+    rng_rows = np.random.default_rng(1)
+    refused = _row_walls(
+        points, precise, SegmentationParams(extend_row_pieces=False), rng_rows, every, [], extendable
+    )
+    assert refused == []  # a 1 m piece of a longer face, as before
+    (row,) = _row_walls(
+        points, precise, SegmentationParams(), np.random.default_rng(1), every, [], extendable
+    )
+    assert row.reach is not None
+    along = points[np.union1d(row.members, row.reach), 0]
+    assert along.min() < 0.05 and along.max() > 6.95
+    # Only the precise piece is labelled with the row and places it.
+    assert np.array_equal(np.sort(row.members), precise) and np.array_equal(np.sort(row.fit), precise)
+    assert abs(abs(row.offset) - 2.0) < 0.005 and abs(abs(row.normal[1]) - 1.0) < 1e-4 and row.horizontal_row
+    # The farther returns bound the face but do not place it: shifted 3 cm off the face, they
+    # leave the row on the precise piece.
+    shifted = points.copy()
+    shifted[len(near_x) :, 1] += 0.03
+    (placed,) = _row_walls(
+        shifted, precise, SegmentationParams(), np.random.default_rng(1), every, [], extendable
+    )
+    assert np.max(np.abs(shifted[precise] @ placed.normal - placed.offset)) < 0.002
+    # Without returns to follow (all taken by wall planes) the piece stays refused.
+    assert (
+        _row_walls(points, precise, SegmentationParams(), np.random.default_rng(1), every, [], ~extendable)
+        == []
+    )
+
+
+def test_a_few_precise_returns_in_line_with_farther_ones_are_not_followed() -> None:
+    # Four precise returns over 0.5 m in line with farther ones (what the merged corridor demo's
+    # other rover left at the meeting, 2ede730) are no piece of a wall face: not followed along
+    # them. A room face beside a door is 45-70 precise returns over 0.9-1 m; an outer wall's
+    # piece seen from the room's far end 15-18 over 0.26-0.35 m. The other precise returns (a
+    # scatter far away) make no row either.
+    from roverscan.segment.planes import _row_walls
+
+    rng = np.random.default_rng(4)
+    near_x = np.array([3.0, 3.17, 3.33, 3.5])
+    far_x = np.concatenate([np.arange(0.0, 3.0, 0.02), np.arange(3.5, 7.0, 0.02)])
+    scatter = np.column_stack([rng.uniform(20.0, 40.0, 60), rng.uniform(10.0, 30.0, 60)])
+    xy = np.vstack(
+        [
+            np.column_stack([near_x, np.full(len(near_x), 2.0)]),
+            scatter,
+            np.column_stack([far_x, 2.0 + np.clip(rng.normal(0.0, 0.03, len(far_x)), -0.09, 0.09)]),
+        ]
+    )
+    points = np.column_stack([xy, np.full(len(xy), SCANNER_Z)])
+    precise, every = np.arange(len(near_x) + len(scatter)), np.arange(len(points))
+    extendable = np.ones(len(points), dtype=bool)
+    params = SegmentationParams(row_iterations=4000)  # the line of four is drawn
+    assert _row_walls(points, precise, params, np.random.default_rng(1), every, [], extendable) == []
+    fewer = SegmentationParams(row_iterations=4000, min_row_piece_points=3)
+    (row,) = _row_walls(points, precise, fewer, np.random.default_rng(1), every, [], extendable)
+    assert row.reach is not None and np.max(np.abs(points[: len(near_x)] @ row.normal - row.offset)) < 0.002
+
+
+def _rover_ahead(cloud: Cloud) -> tuple[Cloud, list[np.ndarray]]:
+    """``cloud`` with another rover driving 1.2 m ahead of the one that measured it down the
+    corridor's middle: the back of its scanner column (0.05 m round) seen from near along its path,
+    five returns a scan every 2.5 cm."""
+    assert cloud.range_sigma_m is not None
+    ahead = np.arange(2.2, 10.0, 0.025)
+    arc = np.radians([-40.0, -20.0, 0.0, 20.0, 40.0])
+    x = (ahead[:, None] - 0.05 * np.cos(arc)[None, :]).ravel()
+    y = (1.2 + 0.05 * np.sin(arc)[None, :] + 0.0 * ahead[:, None]).ravel()
+    column = np.column_stack([x, y, np.full(len(x), SCANNER_Z)])
+    points = np.vstack([cloud.points, column])
+    source = np.concatenate([cloud.source, np.full(len(column), PointSource.HORIZONTAL, np.uint8)])
+    sigma = np.concatenate([cloud.range_sigma_m, np.full(len(column), 0.0005)])
+    paths = [np.column_stack([np.linspace(1.0, 8.8, 100), np.full(100, 1.2)])]
+    paths.append(np.column_stack([ahead, np.full(len(ahead), 1.2)]))
+    return Cloud(points, source, np.ones(len(points), np.int64), 0.02, len(points), None, sigma), paths
+
+
+def test_another_rover_seen_along_its_path_is_no_row_wall() -> None:
+    # The returns of a rover driving ahead are a straight row of precise horizontal-lidar returns
+    # along its path, where no wall can stand: with the rovers' paths they make no row wall.
+    cloud, paths = _rover_ahead(corridor_cloud(end_sigma_m=0.0005))
+
+    def rows_along(segmentation: Segmentation) -> list[float]:
+        rows = [p for p in segmentation.planes if p.horizontal_row and abs(p.normal[1]) > 0.99]
+        return [abs(float(p.offset_m)) for p in rows]
+
+    unaware = segment_planes(cloud)
+    assert any(abs(offset - 1.2) < 0.05 for offset in rows_along(unaware))
+    segmentation = segment_planes(cloud, paths_xy=paths)
+    assert rows_along(segmentation) == []
+    ends = sorted(round(float(p.offset_m), 3) for p in segmentation.planes if p.horizontal_row)
+    assert ends == [0.0, 12.0]
+    length = measure_space(segmentation, path_xy=np.vstack(paths)).value("length")
+    assert length is not None and abs(length - LENGTH) < 0.002

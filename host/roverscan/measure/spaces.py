@@ -86,7 +86,10 @@ def _bounding_face(
     facing: float,
     other: np.ndarray,
     p: SpaceMeasureParams,
+    rows: frozenset[int] = frozenset(),
 ) -> WallSegment | None:
+    """The best-supported face bounding ``space`` at ``edge`` along ``direction``; a face of a plane
+    through a horizontal-lidar row (plane indices ``rows``) only where no other face does."""
     lo, hi = space.span_along(other)
     cos_tol = math.cos(math.radians(p.parallel_tolerance_deg))
     best: WallSegment | None = None
@@ -100,7 +103,7 @@ def _bounding_face(
         overlap = min(hi, ends[1]) - max(lo, ends[0])
         if overlap < p.min_overlap_fraction * (hi - lo):
             continue
-        if best is None or seg.points > best.points:
+        if best is None or (best.plane_index in rows, -best.points) > (seg.plane_index in rows, -seg.points):
             best = seg
     return best
 
@@ -133,6 +136,7 @@ def measure_spaces(
     found: list[Measurement] = []
     missing: dict[str, str] = {}
     walls = segmentation.of_kind(PlaneKind.WALL)
+    rows = frozenset(i for i, plane in enumerate(segmentation.planes) if plane.horizontal_row)
     floor, ceiling = segmentation.floor, segmentation.ceiling
     boxes: dict[str, SpaceBox] = {}
     for space in spaces:
@@ -162,8 +166,8 @@ def measure_spaces(
         for fam, other_fam in ((families[0], families[1]), (families[1], families[0])):
             d, other = fam.direction, other_fam.direction
             lo_edge, hi_edge = space.edges_along(d)
-            lo = _bounding_face(space, segments, d, lo_edge, +1.0, other, p)
-            hi = _bounding_face(space, segments, d, hi_edge, -1.0, other, p)
+            lo = _bounding_face(space, segments, d, lo_edge, +1.0, other, p, rows)
+            hi = _bounding_face(space, segments, d, hi_edge, -1.0, other, p, rows)
             bearing = round(math.degrees(math.atan2(d[1], d[0])), 1) % 180.0
             if lo is None or hi is None:
                 sides = "both sides" if lo is hi else "one side"

@@ -106,12 +106,13 @@ def write_survey_products(
     grid = survey.grid if survey.grid is not None else reference.slam.grid
     trajectory = reference.slam.poses
 
+    # Every placed rover's path in the survey frame: the walls that bound the survey enclose it,
+    # and no wall stands on it.
+    paths = [t[:, :2] for t in survey.trajectories.values()] or [trajectory[:, :2]]
     with timer.run("segment"):
-        segmentation = segment_planes(cloud)
+        segmentation = segment_planes(cloud, paths_xy=paths)
         progress("segmentation", 1.0)
     with timer.run("measure"):
-        # Every placed rover's path in the survey frame: the walls that bound the survey enclose it.
-        paths = [t[:, :2] for t in survey.trajectories.values()] or [trajectory[:, :2]]
         overall = measure_space(segmentation, path_xy=np.vstack(paths), point_sigma=cloud.range_sigma_m)
         is_free = grid_free_test(grid.probabilities, grid.resolution, grid.origin)
         walls = (

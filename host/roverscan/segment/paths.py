@@ -2,7 +2,9 @@
 
 Where a rover drove, its chassis (0.20 x 0.17 m) was; whatever another rover's lidar saw there
 was that rover, not a surface of the building. Its returns make occupied cells along its path in
-the 2D map (``segment.spaces``), most of all where two rovers meet face to face.
+the 2D map (``segment.spaces``) and, measured from near, straight rows of precise
+horizontal-lidar returns (``segment.planes``' row walls), most of all where two rovers meet
+face to face.
 """
 
 from __future__ import annotations
@@ -47,3 +49,18 @@ def densified(
         t = (np.arange(len(start)) - first) / np.maximum(pieces[start], 1)
         out += [xy, xy[start] + t[:, None] * step[start]]
     return np.vstack(out)
+
+
+def near_paths(
+    xy: FloatArray, paths_xy: Sequence[FloatArray], radius_m: float = FOOTPRINT_RADIUS_M
+) -> NDArray[np.bool_]:
+    """Which positions (N, 2+) lie within ``radius_m`` (horizontally) of any rover's path."""
+    from scipy.spatial import cKDTree
+
+    positions = np.asarray(xy, dtype=np.float64)
+    near = np.zeros(len(positions), dtype=bool)
+    path = densified(paths_xy, 0.25 * radius_m)
+    if not len(path) or not len(positions):
+        return near
+    distance, _ = cKDTree(path).query(positions[:, :2], k=1, distance_upper_bound=radius_m)
+    return np.asarray(distance <= radius_m)

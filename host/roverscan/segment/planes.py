@@ -29,6 +29,7 @@ ceiling normals point up (+z).
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 from enum import StrEnum
 from typing import Any
@@ -39,6 +40,7 @@ from numpy.typing import NDArray
 from roverscan.cloud.build import Cloud, PointSource
 from roverscan.errors import RoverscanError
 from roverscan.progress import ProgressCallback
+from roverscan.segment.paths import FOOTPRINT_RADIUS_M, near_paths
 
 FloatArray = NDArray[np.float64]
 IndexArray = NDArray[np.int64]
@@ -105,6 +107,19 @@ class SegmentationParams:
     # beside a door, seen from near in the doorway and from farther along the room, is a piece of
     # a longer face there, not a wall of its own.
     max_row_continuation_m: float = 0.5
+    # ... unless the face it is a piece of can be followed along the line in returns no wall
+    # plane took (a room face seen by the horizontal lidar alone): the row is then the precise
+    # piece, which places it and alone is labelled with it, bounded by the farther returns along
+    # the face, which give its extent and heading (``Plane.reach``).
+    extend_row_pieces: bool = True
+    # A piece so followed is a straight run (min_row_share) of at least this many precise returns
+    # over at least this length: a room face beside a door is 45-71 returns over 0.9-1 m, an outer
+    # wall seen near the far end of a room 15-18 over 0.26-0.35 m; the other rover at a meeting
+    # left 4 over 0.51 m.
+    min_row_piece_length_m: float = 0.25
+    min_row_piece_points: int = 10
+    # No row is drawn through returns this close to a rover's path (``segment_planes(paths_xy=)``).
+    rover_footprint_m: float = FOOTPRINT_RADIUS_M
     row_scatter_m: float = 0.1
     max_row_failures: int = 8
     # Rows are also searched among the near returns of far faces: vertical planes whose members
@@ -144,6 +159,10 @@ class Plane:
     rms_m: float
     # Fitted to the horizontal lidar's row alone (taken plumb): its extent up the wall is one row.
     horizontal_row: bool = False
+    # A row followed along its face (``extend_row_pieces``): the farther returns there, which
+    # bound it and give its heading but are not labelled with it. They count in ``extent`` and in
+    # the plane's wall segments.
+    reach: IndexArray | None = None
 
     @property
     def size_m(self) -> tuple[float, float]:
@@ -320,6 +339,7 @@ class _Fragment:
     fit: IndexArray  # points the least-squares fit uses
     members: IndexArray  # every point labelled with this plane
     horizontal_row: bool = False  # a plumb plane through one row of horizontal-lidar returns
+    reach: IndexArray | None = None  # farther returns along a row's face: its extent, no label
 
 
 def _extract(
@@ -404,6 +424,45 @@ def _row_continuation(
     return longest
 
 
+def _whole_face(
+    indices: IndexArray,
+    u: FloatArray,
+    run_u: FloatArray,
+    closed: tuple[bool, bool],
+    extendable: NDArray[np.bool_],
+    gap_m: float,
+) -> IndexArray | None:
+    """The returns of the face a row's run is a piece of: those of ``indices`` (positions ``u``
+    along the run's line) that ``extendable`` marks, followed from the run's ends outwards while
+    consecutive returns lie within ``gap_m`` (not past a ``closed`` end: a corner); None when the
+    face carries on past neither end."""
+    ok = extendable[indices]
+    idx, pos = indices[ok], u[ok]
+    order = np.argsort(pos)
+    idx, pos = idx[order], pos[order]
+    lo, hi = float(run_u.min()), float(run_u.max())
+    start, end = lo, hi
+    if not closed[0]:
+        before = pos[pos < lo][::-1]
+        edge = lo
+        for q in before:
+            if edge - q >= gap_m:
+                break
+            edge = float(q)
+        start = edge
+    if not closed[1]:
+        after = pos[pos > hi]
+        edge = hi
+        for q in after:
+            if q - edge >= gap_m:
+                break
+            edge = float(q)
+        end = edge
+    if start == lo and end == hi:
+        return None
+    return idx[(pos >= start) & (pos <= end)]
+
+
 def _corner(
     points: FloatArray,
     walls: list[_Fragment],
@@ -437,6 +496,7 @@ def _row_walls(
     rng: np.random.Generator,
     context: IndexArray | None = None,
     crossing: list[_Fragment] | None = None,
+    extendable: NDArray[np.bool_] | None = None,
 ) -> list[_Fragment]:
     """Plumb wall planes through rows of horizontal-lidar returns that no plane took.
 
@@ -456,6 +516,7 @@ def _row_walls(
     what lies past it (the same outer wall's face in the next room) is not counted.
     """
     context_xy = points[context, :2] if context is not None else None
+    extendable = None if extendable is None else extendable.copy()
     pool = candidates
     fragments: list[_Fragment] = []
     failures = 0
@@ -510,6 +571,47 @@ def _row_walls(
             )
             continuation = _row_continuation(run_u, u_context, params.row_gap_m, closed)
             own = continuation < params.max_row_continuation_m
+            # A piece is followed along its face only when it is shown to be a piece of a wall
+            # face: straight and long enough in precise returns (min_row_piece_points,
+            # min_row_piece_length_m), not a few returns that happen to lie in line with farther
+            # ones; ``segment_planes`` has kept the returns where a rover drove out of both.
+            piece_of_a_face = (
+                len(longest) >= params.min_row_piece_points
+                and run_length >= params.min_row_piece_length_m
+                and share >= params.min_row_share
+            )
+            if (
+                not own
+                and piece_of_a_face
+                and context is not None
+                and extendable is not None
+                and params.extend_row_pieces
+            ):
+                whole = _whole_face(context[beside], u_context, run_u, closed, extendable, params.row_gap_m)
+                if whole is not None and len(whole) >= params.min_row_points:
+                    piece = pool[on_line[longest]]
+                    extended = np.union1d(piece, whole)
+                    extendable[extended] = False
+                    normal3, _, _ = fit_plane(points[extended], plumb=True)
+                    normal = np.array([normal3[0], normal3[1], 0.0])
+                    # The farther returns give the face's heading and bound it, but the precise
+                    # piece alone places it and is labelled with it (they stay with whatever
+                    # took them before).
+                    fragments.append(
+                        _Fragment(
+                            normal,
+                            float(points[piece].mean(axis=0) @ normal),
+                            piece,
+                            piece,
+                            True,
+                            np.setdiff1d(whole, piece),
+                        )
+                    )
+                    failures = 0
+                    taken[on_line[longest]] = True
+                    pool = pool[~taken]
+                    pool = pool[~np.isin(pool, extended)]
+                    continue
         if (
             len(longest) >= params.min_row_points
             and run_length >= params.min_row_length_m
@@ -661,6 +763,10 @@ def _refit_unambiguous(
     bands = []
     for f, kind in zip(fragments, kinds, strict=True):
         f.normal, f.offset = _fit_fragment(points, f.fit, kind == PlaneKind.WALL and params.plumb_walls)
+        if f.reach is not None and len(f.reach):  # heading along the whole face, placed by the fit
+            heading = np.union1d(f.fit, f.reach)
+            f.normal = _fit_fragment(points, heading, kind == PlaneKind.WALL and params.plumb_walls)[0]
+            f.offset = float(points[f.fit].mean(axis=0) @ f.normal)
         residual = np.abs(points[f.fit] @ f.normal - f.offset)
         sigma = 1.4826 * float(np.median(residual))
         bands.append(float(np.clip(3.0 * sigma, params.min_band_m, params.max_band_m)))
@@ -832,6 +938,7 @@ def segment_planes(
     progress: ProgressCallback | None = None,
     *,
     source: NDArray[np.uint8] | None = None,
+    paths_xy: Sequence[FloatArray] | None = None,
 ) -> Segmentation:
     """Segment a map-frame cloud (a ``Cloud`` or points (N, 3)) into planes; see the module text.
 
@@ -842,6 +949,9 @@ def segment_planes(
     its plane hypotheses from vertical-lidar points only: every horizontal-lidar point lies in the
     one horizontal plane at the scanner's height, which is where the scanner was, not a surface.
     Horizontal-lidar points still count as inliers of the walls they hit.
+
+    ``paths_xy`` are the rovers' paths in the cloud's frame: the returns within a rover's footprint
+    of them (``segment.paths``) are the other rovers' bodies, never a row wall.
 
     An empty or too small cloud gives a ``Segmentation`` without planes and a ``reason``;
     malformed input raises ``RoverscanError``.
@@ -892,9 +1002,24 @@ def segment_planes(
             if not (far_face or _at_scanner_height(f, horizontal, params)):
                 taken[f.members] = True
         near = range_sigma <= params.max_row_sigma_m
-        left = np.flatnonzero(~taken & near & horizontal)
+        # What a rover saw where a rover drove was a rover: the other one at a meeting, face to
+        # face, or driving along its path (a straight row of returns, precise when near).
+        body = np.zeros(len(p), dtype=bool)
+        if paths_xy:
+            body[horizontal] = near_paths(p[horizontal, :2], paths_xy, params.rover_footprint_m)
+        left = np.flatnonzero(~taken & near & horizontal & ~body)
+        in_wall = np.zeros(len(p), dtype=bool)
+        for f in fragments:
+            if abs(float(f.normal[2])) <= sin_v:
+                in_wall[f.members] = True
         rows = _row_walls(
-            p, left, params, np.random.default_rng(params.seed + 1), np.flatnonzero(horizontal), fragments
+            p,
+            left,
+            params,
+            np.random.default_rng(params.seed + 1),
+            np.flatnonzero(horizontal),
+            fragments,
+            horizontal & ~in_wall & ~body,
         )
         in_row = np.zeros(len(p), dtype=bool)
         for row in rows:
@@ -921,7 +1046,8 @@ def segment_planes(
         fit_points = p[f.fit]
         rms = float(np.sqrt(np.mean((fit_points @ f.normal - f.offset) ** 2)))
         members = np.sort(f.members)
-        axes, extent = _axes_and_extent(p[members], f.normal, kind)
+        reach = f.reach if f.reach is not None else np.zeros(0, dtype=np.int64)
+        axes, extent = _axes_and_extent(p[np.union1d(members, reach)], f.normal, kind)
         labels[members] = len(planes)
         planes.append(
             Plane(
@@ -934,6 +1060,7 @@ def segment_planes(
                 extent,
                 rms,
                 f.horizontal_row,
+                reach if len(reach) else None,
             )
         )
     if not planes:

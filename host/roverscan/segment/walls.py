@@ -463,9 +463,10 @@ def wall_segments(
     for index, plane in enumerate(segmentation.planes):
         if plane.kind != PlaneKind.WALL:
             continue
-        members = pts[plane.inliers]
-        member_row = None if source is None else np.asarray(source)[plane.inliers] == PointSource.HORIZONTAL
-        member_precise = None if precise_all is None else precise_all[plane.inliers]
+        support = plane.inliers if plane.reach is None else np.union1d(plane.inliers, plane.reach)
+        members = pts[support]
+        member_row = None if source is None else np.asarray(source)[support] == PointSource.HORIZONTAL
+        member_precise = None if precise_all is None else precise_all[support]
         normal = plane.normal.copy()
         u_axis = np.cross(UP, normal)
         u_axis /= np.linalg.norm(u_axis)
