@@ -57,11 +57,18 @@ def test_standstill_sweeps_are_combined_with_their_reduced_noise() -> None:
     assert 200 <= len(cloud) <= 241
     assert cloud.sample_counts.sum() >= 0.99 * samples
     assert wall_rms(cloud.points[:, 0]) < 0.015
-    # The recorded σ is the datasheet's at that range over √n: ~6 cm / 7 ≈ 9 mm, not 6 cm.
+    # The recorded σ is the datasheet's at that range over √n (~6 cm / 7 ≈ 9 mm), no smaller than
+    # the datasheet's σ at the near limit (1.5 cm), not 6 cm.
     assert cloud.range_sigma_m is not None and cloud.stamps is not None
-    expected = 0.01 * np.hypot(cloud.points[:, 0] - 0.02, cloud.points[:, 1]) / np.sqrt(cloud.sample_counts)
-    np.testing.assert_allclose(cloud.range_sigma_m, expected, rtol=0.05)
-    assert cloud.range_sigma_m.max() < 0.015
+    np.testing.assert_allclose(cloud.range_sigma_m, 0.015)
+    # Over ten revolutions (2–3 samples a bin) the σ / √n is above that floor.
+    short = RoverStreams("r1", horizontal_scans=wall_scans(3)[:10])
+    few = build_cloud(short, ROVER, standing, voxel_m=0.0, best_of_cell_m=0.0)
+    assert few.range_sigma_m is not None
+    ranges = np.hypot(few.points[:, 0] - 0.02, few.points[:, 1])
+    expected = np.maximum(0.01 * ranges / np.sqrt(few.sample_counts), 0.015)
+    np.testing.assert_allclose(few.range_sigma_m, expected, rtol=0.05)
+    assert (few.sample_counts > 1).mean() > 0.5 and few.range_sigma_m.min() < 0.04
     # Combined points keep the mean time of their samples, inside the standstill.
     assert 0.0 < cloud.stamps.min() and cloud.stamps.max() < REVOLUTIONS * PERIOD
 

@@ -279,6 +279,11 @@ def build_cloud(
                 sigmas[still],
                 min(rover.horizontal_lidar.spec.near_sigma_m, rover.vertical_lidar.spec.near_sigma_m),
                 standstill,
+                # A far bin's σ no smaller than the datasheet's σ at the near limit (1.5 cm).
+                min(
+                    spec.far_sigma_fraction * spec.near_limit_m
+                    for spec in (rover.horizontal_lidar.spec, rover.vertical_lidar.spec)
+                ),
             )
             first_of_run = np.zeros(int(run.max()) + 1, np.int64)
             first_of_run[run[still][::-1]] = np.flatnonzero(still)[::-1]

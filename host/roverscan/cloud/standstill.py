@@ -12,9 +12,12 @@ in one voxel, and the far ones scatter 15–60 cm about the face.
 groups a run's samples by beam direction (angle bins of ``bin_deg``), takes the median range of
 each bin, keeps the samples within a gate of it (the range noise, plus what the range may change
 across the bin on an oblique surface) and replaces them by one sample: the mean of their map
-points, origins and times, standing for all of them, with range σ = σ(median range) / √n (no
-smaller than the lidar's near σ). Samples of another surface in the same bin (an edge, a rover
-passing through the beam) fall outside the gate and are dropped.
+points, origins and times, standing for all of them, with range σ = σ(median range) / √n, no
+smaller than the lidar's near σ (0.5 mm) and, beyond the near range, no smaller than its σ at
+the near limit (1.5 cm): averaging removes the range noise, not the pose's error at 6–12 m, and a
+far slice taken as σ ≤ 5 mm "near" returns by the segmentation cost the single-rover surveys
+building widths (docs/processing.md, "Standstills"). Samples of another surface in the same bin
+(an edge, a rover passing through the beam) fall outside the gate and are dropped.
 """
 
 from __future__ import annotations
@@ -115,8 +118,12 @@ def combine_runs(
     range_sigma: FloatArray,
     near_sigma_m: float,
     params: StandstillParams,
+    far_floor_m: float = 0.0,
 ) -> Combined:
-    """Combine samples of the same run (``run`` ≥ 0 each) and beam direction (``angles``, rad)."""
+    """Combine samples of the same run (``run`` ≥ 0 each) and beam direction (``angles``, rad).
+
+    A bin's σ is σ(median range) / √n, no smaller than ``near_sigma_m`` and, for a bin beyond the
+    near range, no smaller than ``far_floor_m``."""
     n = len(run)
     if n == 0:
         z = np.empty((0, 3))
@@ -146,7 +153,10 @@ def combine_runs(
         out = np.column_stack([np.bincount(g, weights=cols[:, k], minlength=m) for k in range(cols.shape[1])])
         return np.asarray(out / counts[:, None], dtype=np.float64)
 
-    sigma = np.maximum(median_sigma / np.sqrt(counts), near_sigma_m)
+    # No better than the datasheet's best of its kind: a far bin no better than a far sample at
+    # the near limit (its σ floor ``far_floor_m``), a near bin no better than a near sample.
+    floor = np.where(median_sigma <= near_sigma_m, near_sigma_m, max(far_floor_m, near_sigma_m))
+    sigma = np.maximum(median_sigma / np.sqrt(counts), floor)
     return Combined(
         mean(points),
         mean(origins),
