@@ -2,9 +2,10 @@
 
 The steps (the seed segments with RANSAC in MATLAB; this is its reproducible form):
 
-1. Iterative RANSAC (open3d ``segment_plane``): find the largest plane in the points not yet
-   assigned, take its inliers out, repeat until what remains is small or the largest plane left
-   is below the minimum support. RANSAC runs on a random subset of at most
+1. Iterative RANSAC (seeded, our own: ``_ransac_plane``; the same cloud gives the same planes):
+   find the largest plane in the points not yet assigned, take its inliers out, repeat until
+   what remains is small or the largest plane left is below the minimum support. RANSAC runs on
+   a random subset of at most
    ``ransac_sample_points``; inliers are then selected among all remaining points.
 2. Each RANSAC plane is refined by least squares (SVD of the centred inliers) with an adaptive
    inlier band of three robust standard deviations, so the far, noisier returns of an RPLidar
@@ -240,14 +241,69 @@ def fit_plane(points: FloatArray, plumb: bool = False) -> tuple[FloatArray, floa
     return normal, float(centroid @ normal), float(np.sqrt(np.mean(residuals**2)))
 
 
-def _ransac_plane(points: FloatArray, params: SegmentationParams) -> tuple[FloatArray, float]:
-    import open3d as o3d
+# RANSAC stops early once a plane this likely to be the best has been seen (open3d's default).
+_RANSAC_CONFIDENCE = 0.99999999
+_RANSAC_BATCH = 50
 
-    pcd = o3d.geometry.PointCloud(o3d.utility.Vector3dVector(points))
-    model, _ = pcd.segment_plane(params.distance_threshold_m, 3, params.ransac_iterations)
-    normal = np.asarray(model[:3], dtype=np.float64)
-    scale = float(np.linalg.norm(normal))
-    return normal / scale, -float(model[3]) / scale
+
+def _ransac_plane(
+    points: FloatArray, params: SegmentationParams, rng: np.random.Generator
+) -> tuple[FloatArray, float]:
+    """The plane through three points with the most inliers, refitted to them by least squares.
+
+    The hypotheses are drawn from ``rng`` and scored in their drawing order, in batches, so the
+    same points and generator give the same plane on any machine and thread count (open3d's
+    multithreaded ``segment_plane`` does not: its threads share one generator and stop early at
+    whichever iteration a thread reaches, so two runs differ). It stops early as open3d does: once
+    the iterations done reach log(1 - p) / log(1 - fitness³) for the best fitness so far.
+    """
+    p = np.asarray(points, dtype=np.float64)
+    n = len(p)
+    centre = p.mean(axis=0)
+    centred = p - centre
+    q = np.ascontiguousarray(centred.T, dtype=np.float32)
+    triples = rng.integers(0, n, size=(params.ransac_iterations, 3))
+    a, b, c = centred[triples[:, 0]], centred[triples[:, 1]], centred[triples[:, 2]]
+    normals = np.cross(b - a, c - a)
+    length = np.linalg.norm(normals, axis=1)
+    valid = length > 1e-12
+    normals[valid] /= length[valid, None]
+    offsets = np.einsum("ij,ij->i", normals, a)
+    normals32 = normals.astype(np.float32)
+    offsets32 = offsets.astype(np.float32)
+    threshold = np.float32(params.distance_threshold_m)
+    best, best_count = -1, 0
+    required = float(params.ransac_iterations)
+    done = 0
+    while done < min(required, params.ransac_iterations):
+        batch = np.arange(done, min(done + _RANSAC_BATCH, params.ransac_iterations))
+        batch = batch[valid[batch]]
+        done += _RANSAC_BATCH
+        if not len(batch):
+            continue
+        nb = normals32[batch]
+        d = np.outer(q[0], nb[:, 0])
+        d += np.outer(q[1], nb[:, 1])
+        d += np.outer(q[2], nb[:, 2])
+        d -= offsets32[batch]
+        np.abs(d, out=d)
+        counts = np.count_nonzero(d < threshold, axis=0)
+        top = int(np.argmax(counts))
+        if counts[top] > best_count:
+            best, best_count = int(batch[top]), int(counts[top])
+            fitness = best_count / n
+            if fitness >= 1.0:
+                break
+            miss = 1.0 - fitness**3
+            if 0.0 < miss < 1.0:
+                required = np.log(1.0 - _RANSAC_CONFIDENCE) / np.log(miss)
+    if best < 0:
+        return UP.copy(), float(centre[2])
+    inliers = np.abs(centred @ normals[best] - offsets[best]) < params.distance_threshold_m
+    if np.count_nonzero(inliers) < 3:
+        return normals[best], float(offsets[best] + centre @ normals[best])
+    normal, offset, _ = fit_plane(centred[inliers])
+    return normal, offset + float(centre @ normal)
 
 
 def _refine(
@@ -351,9 +407,7 @@ def _extract(
     """Iterative RANSAC with connected patches and refinement (steps 1–3 of the module text)."""
     n = len(points)
     rng = np.random.default_rng(params.seed)
-    import open3d as o3d
-
-    o3d.utility.random.seed(params.seed)
+    ransac_rng = np.random.default_rng([params.seed, 2])
     min_points = max(params.min_plane_points, int(params.min_plane_fraction * n))
     pool = np.arange(n, dtype=np.int64)
     fragments: list[_Fragment] = []
@@ -366,7 +420,7 @@ def _extract(
             sample = np.sort(rng.choice(candidates, params.ransac_sample_points, replace=False))
         else:
             sample = candidates
-        normal, offset = _ransac_plane(points[sample], params)
+        normal, offset = _ransac_plane(points[sample], params, ransac_rng)
         # The RANSAC plane can string together separate faces of one orientation (two pillar
         # sides, a window reveal) at a slight tilt. Its best connected patch alone fixes the
         # plane, when that patch spans an area; then every patch near that plane joins it.
