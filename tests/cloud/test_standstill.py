@@ -110,3 +110,20 @@ def test_runs_are_the_still_stretches_of_at_least_min_scans() -> None:
     creep = np.column_stack([np.linspace(0, 0.04, 50), np.zeros(50), np.zeros(50)])
     crept = standstill_runs(scan_of, creep, 10, StandstillParams())
     assert np.bincount(crept[crept >= 0]).max() <= 3
+
+
+def test_a_near_surface_keeps_the_near_sigma() -> None:
+    # A wall 1 m ahead (σ 0.5 mm): the combined samples stay at the datasheet's near σ.
+    rng = np.random.default_rng(6)
+    scans = []
+    for k in range(20):
+        angles = np.radians(np.sort(rng.uniform(-20.0, 20.0, 40)))
+        ranges = 1.0 / np.cos(angles) + 0.0005 * rng.standard_normal(40)
+        offsets = (angles - angles[0]) / (2 * math.pi) * PERIOD
+        scans.append(LaserScan(k * PERIOD, angles, ranges, np.zeros(40), offsets))
+    cloud = build_cloud(
+        RoverStreams("r1", horizontal_scans=scans), ROVER, standing, voxel_m=0.0, best_of_cell_m=0.0
+    )
+    assert len(cloud) < 200 and cloud.range_sigma_m is not None
+    np.testing.assert_allclose(cloud.range_sigma_m, 0.0005)
+    assert np.abs(cloud.points[:, 0] - 1.02).max() < 0.002
