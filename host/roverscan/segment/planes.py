@@ -471,11 +471,19 @@ def _row_continuation(
     longest = 0.0
     ends = (np.sort(start - u_context[u_context < start]), np.sort(u_context[u_context > end] - end))
     for beyond, shut in zip(ends, closed, strict=True):
-        if shut or len(beyond) == 0 or beyond[0] >= gap_m:
-            continue
-        breaks = np.flatnonzero(np.diff(beyond) >= gap_m)
-        longest = max(longest, float(beyond[breaks[0]] if len(breaks) else beyond[-1]))
+        reached = 0 if shut else _connected_count(beyond, gap_m)
+        if reached:
+            longest = max(longest, float(beyond[reached - 1]))
     return longest
+
+
+def _connected_count(beyond: FloatArray, gap_m: float) -> int:
+    """How many of the distances ``beyond`` an end (ascending, m) follow on from it with no gap of
+    ``gap_m`` or more: the first, if nearer than ``gap_m``, then each one nearer than that to the last."""
+    if len(beyond) == 0 or beyond[0] >= gap_m:
+        return 0
+    breaks = np.flatnonzero(np.diff(beyond) >= gap_m)
+    return int(breaks[0]) + 1 if len(breaks) else len(beyond)
 
 
 def _whole_face(
@@ -498,20 +506,12 @@ def _whole_face(
     start, end = lo, hi
     if not closed[0]:
         before = pos[pos < lo][::-1]
-        edge = lo
-        for q in before:
-            if edge - q >= gap_m:
-                break
-            edge = float(q)
-        start = edge
+        reached = _connected_count(lo - before, gap_m)
+        start = float(before[reached - 1]) if reached else lo
     if not closed[1]:
         after = pos[pos > hi]
-        edge = hi
-        for q in after:
-            if q - edge >= gap_m:
-                break
-            edge = float(q)
-        end = edge
+        reached = _connected_count(after - hi, gap_m)
+        end = float(after[reached - 1]) if reached else hi
     if start == lo and end == hi:
         return None
     return idx[(pos >= start) & (pos <= end)]
