@@ -78,8 +78,8 @@ class Space:
         ``min_share`` of the median slice's. The percentiles alone trim 1 % of the extent at each
         end (0.55 m of a 55 m corridor, more than the search for its end walls allows); a door's
         few cells reaching into the wall stay out."""
+        lo, hi = self.span_along(direction)
         s = self.cells_xy @ np.asarray(direction)[:2]
-        lo, hi = float(np.percentile(s, 1.0)), float(np.percentile(s, 99.0))
         start = float(s.min())
         bin_m = self.resolution_m
         bins = np.round((s - start) / bin_m).astype(np.int64)  # on axis, a slice is a row of cells
@@ -169,9 +169,7 @@ def find_spaces(
     )
     first_visit: dict[int, int] = {}
     if trajectory_xy is not None and len(trajectory_xy):
-        tc = np.floor((np.asarray(trajectory_xy)[:, 0] - origin_xy[0]) / resolution_m).astype(np.int64)
-        tr = np.floor((np.asarray(trajectory_xy)[:, 1] - origin_xy[1]) / resolution_m).astype(np.int64)
-        inside = (tr >= 0) & (tr < prob.shape[0]) & (tc >= 0) & (tc < prob.shape[1])
+        tr, tc, inside = map_cells(np.asarray(trajectory_xy), resolution_m, origin_xy, prob.shape)
         visits = np.zeros(len(tc), dtype=np.int64)
         visits[inside] = cores[tr[inside], tc[inside]]
         for i, k in enumerate(visits.tolist()):
@@ -197,6 +195,17 @@ def find_spaces(
     return named
 
 
+def map_cells(
+    xy: FloatArray, resolution_m: float, origin_xy: tuple[float, float], shape: tuple[int, ...]
+) -> tuple[NDArray[np.int64], NDArray[np.int64], NDArray[np.bool_]]:
+    """The map cell (row along y, column along x) of each position (N, 2+) and whether it lies
+    inside a map of ``shape``."""
+    col = np.floor((xy[:, 0] - origin_xy[0]) / resolution_m).astype(np.int64)
+    row = np.floor((xy[:, 1] - origin_xy[1]) / resolution_m).astype(np.int64)
+    inside = (row >= 0) & (row < shape[0]) & (col >= 0) & (col < shape[1])
+    return row, col, inside
+
+
 def driven_cells(
     shape: tuple[int, ...],
     resolution_m: float,
@@ -211,9 +220,7 @@ def driven_cells(
     p = params or SpaceParams()
     path = densified(paths_xy, 0.5 * resolution_m, p.max_path_step_m)
     on_path = np.zeros(shape[:2], dtype=bool)
-    col = np.floor((path[:, 0] - origin_xy[0]) / resolution_m).astype(np.int64)
-    row = np.floor((path[:, 1] - origin_xy[1]) / resolution_m).astype(np.int64)
-    inside = (row >= 0) & (row < on_path.shape[0]) & (col >= 0) & (col < on_path.shape[1])
+    row, col, inside = map_cells(path, resolution_m, origin_xy, on_path.shape)
     on_path[row[inside], col[inside]] = True
     if not on_path.any():
         return on_path

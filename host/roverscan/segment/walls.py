@@ -30,6 +30,7 @@ from numpy.typing import NDArray
 
 from roverscan.cloud.build import PointSource
 from roverscan.segment.planes import UP, Plane, PlaneKind, Segmentation, fit_plane
+from roverscan.segment.spaces import map_cells
 
 FloatArray = NDArray[np.float64]
 
@@ -566,9 +567,7 @@ def grid_free_test(
     prob = np.asarray(probabilities)
 
     def is_free(xy: FloatArray) -> NDArray[np.bool_]:
-        c = np.floor((xy[:, 0] - origin_xy[0]) / resolution_m).astype(np.int64)
-        r = np.floor((xy[:, 1] - origin_xy[1]) / resolution_m).astype(np.int64)
-        inside = (r >= 0) & (r < prob.shape[0]) & (c >= 0) & (c < prob.shape[1])
+        r, c, inside = map_cells(xy, resolution_m, origin_xy, prob.shape)
         out = np.zeros(len(xy), dtype=bool)
         out[inside] = prob[r[inside], c[inside]] < free_below
         return out
