@@ -816,11 +816,12 @@ def _refit_unambiguous(
         ]
     bands = []
     for f, kind in zip(fragments, kinds, strict=True):
-        f.normal, f.offset = _fit_fragment(points, f.fit, kind == PlaneKind.WALL and params.plumb_walls)
+        plumb = kind == PlaneKind.WALL and params.plumb_walls
         if f.reach is not None and len(f.reach):  # heading along the whole face, placed by the fit
-            heading = np.union1d(f.fit, f.reach)
-            f.normal = _fit_fragment(points, heading, kind == PlaneKind.WALL and params.plumb_walls)[0]
+            f.normal = _fit_fragment(points, np.union1d(f.fit, f.reach), plumb)[0]
             f.offset = float(points[f.fit].mean(axis=0) @ f.normal)
+        else:
+            f.normal, f.offset = _fit_fragment(points, f.fit, plumb)
         residual = np.abs(points[f.fit] @ f.normal - f.offset)
         sigma = 1.4826 * float(np.median(residual))
         bands.append(float(np.clip(3.0 * sigma, params.min_band_m, params.max_band_m)))
