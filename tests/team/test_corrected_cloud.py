@@ -30,7 +30,7 @@ def test_each_point_moves_by_its_own_pose() -> None:
 
 
 def test_corrections_are_interpolated_on_se2_between_the_nodes() -> None:
-    from roverscan.team.joint_graph import interpolate_se2
+    from roverscan.slam.se2 import interpolate_se2
 
     # A quarter turn about (1, 0): halfway in time is an eighth turn about the same point, which
     # interpolating x, y and yaw apart would not give.

@@ -131,6 +131,21 @@ def log_pose(pose: ArrayLike) -> FloatArray:
     return np.stack([vx, vy, w], axis=-1)
 
 
+def interpolate_se2(stamps: FloatArray, poses: FloatArray, times: FloatArray) -> FloatArray:
+    """Poses (K, 3) given at increasing ``stamps`` (K,) interpolated at ``times`` (M,) → (M, 3) on
+    SE(2): from the pose before each time, the share of the constant-twist motion to the pose
+    after it that the time has reached (times outside the stamps take the end poses)."""
+    t = np.atleast_1d(np.asarray(times, dtype=np.float64))
+    poses = np.asarray(poses, dtype=np.float64).reshape(-1, 3)
+    if len(poses) == 1:
+        return np.repeat(poses, len(t), axis=0)
+    before = np.clip(np.searchsorted(stamps, t, side="right") - 1, 0, len(stamps) - 2)
+    span = stamps[before + 1] - stamps[before]
+    share = np.clip((t - stamps[before]) / np.where(span > 0, span, 1.0), 0.0, 1.0)
+    twists = log_pose(relative(poses[:-1], poses[1:]))
+    return compose(poses[before], exp_twist(twists[before] * share[:, None]))
+
+
 class PoseTrack:
     """A time series of poses, interpolated linearly in x, y and in the unwrapped yaw.
 

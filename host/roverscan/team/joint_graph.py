@@ -52,7 +52,7 @@ from roverscan.slam.grid import OccupancyGrid
 from roverscan.slam.loops import LoopSearchSettings, Submap, match_loop, submap_points
 from roverscan.slam.pipeline import new_map_levels, update_map
 from roverscan.slam.posegraph import PoseGraph
-from roverscan.slam.se2 import compose, exp_twist, inverse, log_pose, relative, transform_points
+from roverscan.slam.se2 import compose, interpolate_se2, inverse, relative, transform_points
 from roverscan.team.observations import FloatArray, sightings_array
 from roverscan.team.relative_pose import UWB_SIGMA_M, _with_turn_rate_sigma
 from roverscan.team.wall_lines import KeyframeView, find_wall_lines, line_sightings, near_points
@@ -909,21 +909,6 @@ def _corrected_pose_at(
         return compose(interpolate_se2(chain.stamps, corrections, t), compose(placement, slam_pose_at(t)))
 
     return pose_at
-
-
-def interpolate_se2(stamps: FloatArray, poses: FloatArray, times: FloatArray) -> FloatArray:
-    """Poses (K, 3) given at increasing ``stamps`` (K,) interpolated at ``times`` (M,) → (M, 3) on
-    SE(2): from the pose before each time, the share of the constant-twist motion to the pose
-    after it that the time has reached (times outside the stamps take the end poses)."""
-    t = np.atleast_1d(np.asarray(times, dtype=np.float64))
-    poses = np.asarray(poses, dtype=np.float64).reshape(-1, 3)
-    if len(poses) == 1:
-        return np.repeat(poses, len(t), axis=0)
-    before = np.clip(np.searchsorted(stamps, t, side="right") - 1, 0, len(stamps) - 2)
-    span = stamps[before + 1] - stamps[before]
-    share = np.clip((t - stamps[before]) / np.where(span > 0, span, 1.0), 0.0, 1.0)
-    twists = log_pose(relative(poses[:-1], poses[1:]))
-    return compose(poses[before], exp_twist(twists[before] * share[:, None]))
 
 
 def merged_grid(rover_maps: Sequence[RoverMap], joint: JointGraph) -> OccupancyGrid:
