@@ -3,6 +3,7 @@ map against the true walls, the dimensions, and what merging costs.
 
     .venv/bin/python bench/team_merge.py [--worlds corridor academic-block new-building] [--seed 7]
                                          [--rovers 2]   (new-building also takes --rovers 3)
+                                         [--cache DIR]
 
 Per meeting it prints our final estimate's error and the seed's KF's (``merge.pairs`` of
 report.json, against the trajectories aligned to the truth): the transform relating the two maps as
@@ -17,12 +18,19 @@ furniture are left out).
 In a corridor it also prints the merged length between the end walls (each end seen by its own
 rover). Merging's cost is CPU time (``time.process_time``) against that of the per-rover mapping
 (SLAM and clouds) of the same run.
+
+``--cache DIR`` keeps each simulated session (DIR/WORLD-rROVERS-sSEED/session) and each rover's SLAM
+result and cloud (map-ROVER.pkl, with the mapping's CPU and wall time in mapping.json) and reuses
+them, so a change of the team code is measured on the same maps; the merge share is then against
+the mapping's CPU of the run that made the cache (delete the .pkl files to map again).
 """
 
 from __future__ import annotations
 
 import argparse
+import json
 import math
+import pickle
 import tempfile
 import time
 from pathlib import Path
@@ -107,11 +115,40 @@ def end_wall_length_error(world: World, maps: list[RoverMap], survey, truth) -> 
     return end_x(maps[-1], length) - end_x(maps[0], 0.0)
 
 
+def mapped_rovers(reader: SessionReader, run_dir: Path, cached: bool) -> tuple[list[RoverMap], float, float]:
+    """Each rover's SLAM and cloud (read from run_dir's map-ROVER.pkl when cached and there), and
+    the mapping's wall and CPU time (SLAM + clouds) of the run that made them."""
+    timing = run_dir / "mapping.json"
+    paths = {r: run_dir / f"map-{r}.pkl" for r in reader.rover_ids}
+    if cached and timing.exists() and all(p.exists() for p in paths.values()):
+        maps = []
+        for r in reader.rover_ids:
+            with paths[r].open("rb") as fh:
+                slam, cloud = pickle.load(fh)
+            maps.append(RoverMap(r, reader.rover_config(r), reader.streams(r), slam, cloud))
+        times = json.loads(timing.read_text())
+        return maps, float(times["wall_s"]), float(times["cpu_s"])
+    timer = StageTimer()
+    c0 = time.process_time()
+    maps = [
+        map_rover(r, reader.rover_config(r), reader.streams(r), timer, 0.02, silent) for r in reader.rover_ids
+    ]
+    cpu_s = time.process_time() - c0
+    wall_s = timer.timings["slam"] + timer.timings["cloud"]
+    if cached:
+        for m in maps:
+            with paths[m.rover_id].open("wb") as fh:
+                pickle.dump((m.slam, m.cloud), fh)
+        timing.write_text(json.dumps({"wall_s": wall_s, "cpu_s": cpu_s}))
+    return maps, wall_s, cpu_s
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--worlds", nargs="+", default=["corridor", "academic-block", "new-building"])
     parser.add_argument("--seed", type=int, default=7)
     parser.add_argument("--rovers", type=int, default=2)
+    parser.add_argument("--cache", type=Path, default=None, help="keep and reuse sessions and maps here")
     args = parser.parse_args()
     import open3d  # noqa: F401  (imported once up front, as writing the products does anyway)
 
@@ -120,24 +157,19 @@ def main() -> None:
     for name in args.worlds:
         world = load_world(name)
         with tempfile.TemporaryDirectory() as tmp:
-            session = Path(tmp) / "session"
-            run_simulation(world, default_team(args.rovers), args.seed, session, True, True)
+            run_dir = (args.cache or Path(tmp)) / f"{name}-r{args.rovers}-s{args.seed}"
+            session = run_dir / "session"
+            if not (session / "session.toml").exists():
+                run_simulation(world, default_team(args.rovers), args.seed, session, True, True)
             reader = SessionReader(session)
             truth = reader.ground_truth()
-            timer = StageTimer()
-            mapping_c0 = time.process_time()
-            maps = [
-                map_rover(r, reader.rover_config(r), reader.streams(r), timer, 0.02, silent)
-                for r in reader.rover_ids
-            ]
-            mapping_cpu_s = time.process_time() - mapping_c0
+            maps, mapping_s, mapping_cpu_s = mapped_rovers(reader, run_dir, args.cache is not None)
             t0, c0 = time.perf_counter(), time.process_time()
             survey = combine_rovers(maps)
             merge_s, merge_cpu_s = time.perf_counter() - t0, time.process_time() - c0
         assert survey.merge is not None and truth is not None
         section = survey.merge.report_section()
         score_merge(section, {m.rover_id: m.slam for m in maps}, truth)
-        mapping_s = timer.timings["slam"] + timer.timings["cloud"]
         print(f"== {name}, {args.rovers} rovers, seed {args.seed}")
         for p in section["pairs"]:
             seed = p.get("seed_kf", {})
