@@ -1,9 +1,14 @@
 """Team surveys in every built-in world: the meeting transform (ours and the seed's KF), the merged
 map against the true walls, the dimensions, and what merging costs.
 
-    .venv/bin/python bench/team_merge.py [--worlds corridor academic-block new-building] [--seed 7]
-                                         [--rovers 2]   (new-building also takes --rovers 3)
-                                         [--cache DIR]
+    .venv/bin/python bench/team_merge.py [--worlds W ...] [--seed 7]
+                                         [--rovers 2[,3]]   (new-building also has 3-rover routes)
+                                         [--cache DIR] [--products] [--seeds 7,1,8]
+
+The delivered merged products of every team session (all built-in worlds, 2 rovers, and the new
+building with 3), seeds 7, 1 and 8, in one run:
+
+    .venv/bin/python bench/team_merge.py --seeds 7,1,8 --rovers 2,3 --products [--cache DIR]
 
 Per meeting it prints our final estimate's error and the seed's KF's (``merge.pairs`` of
 report.json, against the trajectories aligned to the truth): the transform relating the two maps as
@@ -18,6 +23,13 @@ furniture are left out).
 In a corridor it also prints the merged length between the end walls (each end seen by its own
 rover). Merging's cost is CPU time (``time.process_time``) against that of the per-rover mapping
 (SLAM and clouds) of the same run.
+
+``--products`` also writes the merged survey's products as ``roverscan process`` does
+(``process.add_products``: segmentation, dimensions, the surface-filtered delivered cloud) and
+scores them (``process.score_report``): the delivered merged walls (``quality.wall_rmse_m``) and
+every dimension against its truth and its target (lengths 0.2 %, widths and heights 1 cm,
+openings 2 cm), with the delivered wall points split by the rover whose moved cloud each lies
+nearest; a summary over every session follows. Several ``--seeds`` run in turn.
 
 ``--cache DIR`` keeps each simulated session (DIR/WORLD-rROVERS-sSEED/session) and each rover's SLAM
 result and cloud (map-ROVER.pkl, with the mapping's CPU and wall time in mapping.json) and reuses
@@ -38,9 +50,18 @@ from pathlib import Path
 import numpy as np
 
 from roverscan.config.team import default_team
-from roverscan.process import RoverMap, StageTimer, combine_rovers, map_rover
+from roverscan.process import (
+    RoverMap,
+    StageTimer,
+    SurveyMap,
+    add_products,
+    combine_rovers,
+    map_rover,
+    rover_entry,
+    score_report,
+)
 from roverscan.progress import silent
-from roverscan.scoring import survey_to_world
+from roverscan.scoring import survey_to_world, wall_cloud_error
 from roverscan.session.reader import SessionReader
 from roverscan.sim.world import World, load_world, wall_slabs
 from roverscan.slam.se2 import compose
@@ -115,6 +136,119 @@ def end_wall_length_error(world: World, maps: list[RoverMap], survey, truth) -> 
     return end_x(maps[-1], length) - end_x(maps[0], 0.0)
 
 
+# kind of dimension -> (unit, target): lengths in %, everything else in cm (the products' targets).
+TARGETS: dict[str, tuple[str, float]] = {
+    "length": ("%", 0.2),
+    "width": ("cm", 1.0),
+    "height": ("cm", 1.0),
+    "opening width": ("cm", 2.0),
+    "opening height": ("cm", 2.0),
+}
+WALL_TARGET_M = 0.02  # merged map's wall points, RMSE against the true faces
+
+
+def dimension_kind(name: str) -> str:
+    """The target a dimension row is held to, from its name (``door-1.width``, ``room-1.length``)."""
+    space, _, measure = name.rpartition(".")
+    return f"opening {measure}" if space.startswith(("door-", "window-")) else measure
+
+
+def placed_cloud_xy(survey: SurveyMap, m: RoverMap) -> np.ndarray:
+    """Rover ``m``'s cloud in the survey frame as the merge moved it (x, y, z)."""
+    joint = survey.merge.joint if survey.merge is not None else None
+    rebuilt = joint.rebuilt_clouds.get(m.rover_id) if joint is not None else None
+    if rebuilt is not None:
+        return rebuilt.points
+    pose = survey.placements[m.rover_id]
+    c, s = math.cos(pose[2]), math.sin(pose[2])
+    pts = m.cloud.points.copy()
+    pts[:, :2] = m.cloud.points[:, :2] @ np.array([[c, s], [-s, c]]) + pose[:2]
+    return pts
+
+
+def delivered_products(survey: SurveyMap, truth, world_name: str) -> dict:  # type: ignore[no-untyped-def]
+    """The merged survey's products written and scored as ``roverscan process`` does: the report's
+    ``dimensions`` and ``quality``, plus the delivered wall points' RMSE split by the rover whose
+    moved cloud is nearest to each (``by_rover``)."""
+    from scipy.spatial import cKDTree
+
+    report: dict = {"rovers": [rover_entry(m) for m in survey.rovers], "dimensions": [], "products": []}
+    if survey.merge is not None:
+        report["merge"] = survey.merge.report_section()
+    with tempfile.TemporaryDirectory() as out:
+        add_products(report, survey, Path(out), StageTimer(), silent, f"2D map — {world_name}")
+    score_report(report, survey, truth)
+    delivered = survey.cloud.points if survey.delivered_points is None else survey.delivered_points
+    assert survey.point_kinds is not None
+    walls = delivered[survey.point_kinds == "wall"]
+    placed = [m for m in survey.rovers if m.rover_id in survey.placements]
+    nearest = np.full(len(walls), np.inf)
+    owner = np.zeros(len(walls), int)
+    for i, m in enumerate(placed):
+        d, _ = cKDTree(placed_cloud_xy(survey, m)).query(walls, k=1)
+        closer = d < nearest
+        owner[closer], nearest[closer] = i, d[closer]
+    reference = next(m for m in survey.rovers if m.rover_id == survey.reference)
+    path = truth.paths[survey.reference]
+    world = load_world(world_name)
+    by_rover = {}
+    for i, m in enumerate(placed):
+        mine = walls[owner == i]
+        if len(mine):
+            err = wall_cloud_error(mine, reference.slam.stamps, reference.slam.poses, path, world)
+            by_rover[m.rover_id] = (err.rmse_m, len(mine))
+    report["by_rover"] = by_rover
+    return report
+
+
+def print_products(report: dict) -> list[tuple[str, float, bool]]:  # type: ignore[type-arg]
+    """Print the delivered walls and every scored dimension; returns (kind, error, within) per figure
+    (the walls as kind "walls", the RMSE in cm)."""
+    quality = report.get("quality", {})
+    figures: list[tuple[str, float, bool]] = []
+    if "wall_rmse_m" in quality:
+        rmse = quality["wall_rmse_m"]
+        split = ", ".join(f"{r} {v * 100:.2f} cm ({n})" for r, (v, n) in report["by_rover"].items())
+        print(
+            f"  delivered merged walls {rmse * 100:.2f} cm RMSE (as built "
+            f"{quality.get('wall_rmse_as_built_m', math.nan) * 100:.2f} cm, beyond 10 cm "
+            f"{quality.get('wall_beyond_10cm_share', math.nan) * 100:.2f} %); by rover: {split}"
+        )
+        figures.append(("walls", rmse * 100, rmse <= WALL_TARGET_M))
+    else:
+        print(f"  delivered merged walls not scored: {quality.get('not_scored')}")
+    rows = []
+    for row in report["dimensions"]:
+        kind = dimension_kind(row["name"])
+        if "truth_m" not in row or kind not in TARGETS:
+            continue
+        unit, target = TARGETS[kind]
+        err = row["error_pct"] if unit == "%" else 100.0 * row["error_m"]
+        ok = abs(err) <= target
+        figures.append((kind, err, ok))
+        rows.append(f"{row['name']} {err:+.2f}{unit}{'' if ok else ' MISSED'}")
+    within = sum(ok for k, _, ok in figures if k != "walls")
+    print(f"  dimensions within target {within} of {len(rows)}: " + "; ".join(rows))
+    return figures
+
+
+def print_products_summary(figures: list[tuple[str, str, float, bool]]) -> None:
+    """Per kind over every session: how many within target, mean and largest error, and the misses."""
+    print("== delivered merged products, all sessions")
+    for kind in ["walls", *TARGETS]:
+        mine = [(s, e, ok) for s, k, e, ok in figures if k == kind]
+        if not mine:
+            continue
+        errors = np.array([e for _, e, _ in mine])
+        unit = "cm" if kind == "walls" else TARGETS[kind][0]
+        misses = ", ".join(f"{s} {e:+.2f}" for s, e, ok in mine if not ok)
+        print(
+            f"  {kind:15} {sum(ok for _, _, ok in mine):3d} of {len(mine):3d} within target, mean "
+            f"{errors.mean():+.2f} {unit}, largest |e| {np.abs(errors).max():.2f} {unit}"
+            + (f"; missed: {misses}" if misses else "")
+        )
+
+
 def mapped_rovers(reader: SessionReader, run_dir: Path, cached: bool) -> tuple[list[RoverMap], float, float]:
     """Each rover's SLAM and cloud (read from run_dir's map-ROVER.pkl when cached and there), and
     the mapping's wall and CPU time (SLAM + clouds) of the run that made them."""
@@ -145,22 +279,40 @@ def mapped_rovers(reader: SessionReader, run_dir: Path, cached: bool) -> tuple[l
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--worlds", nargs="+", default=["corridor", "academic-block", "new-building"])
+    parser.add_argument(
+        "--worlds", nargs="+", default=["corridor", "academic-block", "new-building", "featureless-corridor"]
+    )
     parser.add_argument("--seed", type=int, default=7)
-    parser.add_argument("--rovers", type=int, default=2)
+    parser.add_argument("--seeds", default=None, help="comma-separated seeds, run in turn (overrides --seed)")
+    parser.add_argument(
+        "--products",
+        action="store_true",
+        help="also write and score the merged products (delivered walls, dimensions)",
+    )
+    parser.add_argument(
+        "--rovers",
+        default="2",
+        help="team sizes, comma-separated (a world without routes for one is skipped)",
+    )
     parser.add_argument("--cache", type=Path, default=None, help="keep and reuse sessions and maps here")
     args = parser.parse_args()
     import open3d  # noqa: F401  (imported once up front, as writing the products does anyway)
 
     from roverscan.cli import run_simulation
 
-    for name in args.worlds:
+    seeds = [int(s) for s in args.seeds.split(",")] if args.seeds else [args.seed]
+    product_figures: list[tuple[str, str, float, bool]] = []
+    wall0, cpu0 = time.perf_counter(), time.process_time()
+    sizes = [int(r) for r in args.rovers.split(",")]
+    for rovers, seed, name in ((r, seed, name) for r in sizes for seed in seeds for name in args.worlds):
         world = load_world(name)
+        if rovers not in {len(t.rovers) for t in world.teams}:
+            continue
         with tempfile.TemporaryDirectory() as tmp:
-            run_dir = (args.cache or Path(tmp)) / f"{name}-r{args.rovers}-s{args.seed}"
+            run_dir = (args.cache or Path(tmp)) / f"{name}-r{rovers}-s{seed}"
             session = run_dir / "session"
             if not (session / "session.toml").exists():
-                run_simulation(world, default_team(args.rovers), args.seed, session, True, True)
+                run_simulation(world, default_team(rovers), seed, session, True, True)
             reader = SessionReader(session)
             truth = reader.ground_truth()
             maps, mapping_s, mapping_cpu_s = mapped_rovers(reader, run_dir, args.cache is not None)
@@ -170,9 +322,9 @@ def main() -> None:
         assert survey.merge is not None and truth is not None
         section = survey.merge.report_section()
         score_merge(section, {m.rover_id: m.slam for m in maps}, truth)
-        print(f"== {name}, {args.rovers} rovers, seed {args.seed}")
+        print(f"== {name}, {rovers} rovers, seed {seed}")
         for p in section["pairs"]:
-            seed = p.get("seed_kf", {})
+            kf = p.get("seed_kf", {})
             at = p.get("at_meeting", p)
             icp_use = "used" if p.get("icp", {}).get("accepted") else "not used"
             print(
@@ -182,8 +334,8 @@ def main() -> None:
                 f"{at.get('rotation_error_deg', math.nan):.2f} deg (SLAM drift out: "
                 f"{at.get('meeting_translation_error_m', math.nan) * 100:.1f} cm "
                 f"{at.get('meeting_rotation_error_deg', math.nan):.2f} deg); seed KF "
-                f"{seed.get('translation_error_m', math.nan) * 100:.1f} cm "
-                f"{seed.get('rotation_error_deg', math.nan):.2f} deg"
+                f"{kf.get('translation_error_m', math.nan) * 100:.1f} cm "
+                f"{kf.get('rotation_error_deg', math.nan):.2f} deg"
                 f"; sigma {p['sigma']['x_m'] * 100:.1f}/{p['sigma']['y_m'] * 100:.1f} cm "
                 f"{p['sigma']['yaw_deg']:.2f} deg; ICP {icp_use}"
             )
@@ -217,6 +369,15 @@ def main() -> None:
             f"{mapping_s:.2f} s wall, "
             f"{mapping_cpu_s:.2f} s CPU ({100 * merge_cpu_s / mapping_cpu_s:.0f} % of the mapping's CPU)"
         )
+        if args.products:
+            p0 = time.process_time()
+            report = delivered_products(survey, truth, name)
+            tag = f"{name} r{rovers} s{seed}"
+            product_figures += [(tag, k, e, ok) for k, e, ok in print_products(report)]
+            print(f"  products {time.process_time() - p0:.1f} s CPU")
+    if args.products:
+        print_products_summary(product_figures)
+    print(f"total {time.perf_counter() - wall0:.0f} s wall, {time.process_time() - cpu0:.0f} s CPU")
 
 
 if __name__ == "__main__":

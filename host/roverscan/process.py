@@ -303,6 +303,36 @@ def wall_quality(survey: SurveyMap, truth: GroundTruth) -> dict[str, Any]:
     }
 
 
+def add_products(
+    report: dict[str, Any],
+    survey: SurveyMap,
+    out_dir: Path,
+    timer: StageTimer,
+    progress: ProgressCallback,
+    title: str,
+    surface_filter: bool = True,
+) -> list[str]:
+    """The survey's products written into ``out_dir`` and their sections added to ``report``
+    (``write_products``); returns the warnings for the dimensions that could not be measured."""
+    sections = write_products(survey, out_dir, timer, progress, title=title, surface_filter=surface_filter)
+    report["products"] += sections.pop("products")
+    missing = [
+        f"dimension {name} not measured: {why}" for name, why in sections.pop("missing_dimensions").items()
+    ]
+    report.update(sections)
+    return missing
+
+
+def score_report(report: dict[str, Any], survey: SurveyMap, truth: GroundTruth) -> None:
+    """Every score against the ground truth: the rovers, the dimensions, the wall quality
+    (``score_against_truth``) and the merge's meetings (``team.scoring.score_merge``)."""
+    score_against_truth(report, survey, truth)
+    if "merge" in report:
+        from roverscan.team.scoring import score_merge
+
+        score_merge(report["merge"], {m.rover_id: m.slam for m in survey.rovers}, truth)
+
+
 def plain_json(value: object) -> object:
     """numpy values in report sections become plain JSON numbers and lists."""
     if isinstance(value, np.ndarray):
@@ -360,27 +390,14 @@ def process_session(
         if survey.merge is not None:
             report["merge"] = survey.merge.report_section()
         warnings += [f"{rid}: not merged: {why}" for rid, why in survey.unplaced.items()]
-        sections = write_products(
-            survey,
-            out_dir,
-            timer,
-            progress,
-            title=f"2D map — {session_dir.name}",
-            surface_filter=surface_filter,
+        warnings += add_products(
+            report, survey, out_dir, timer, progress, f"2D map — {session_dir.name}", surface_filter
         )
-        report["products"] += sections.pop("products")
-        sections["cloud"]["voxel_m"] = voxel_m
-        for name, why in sections.pop("missing_dimensions").items():
-            warnings.append(f"dimension {name} not measured: {why}")
-        report.update(sections)
+        report["cloud"]["voxel_m"] = voxel_m
         truth = reader.ground_truth()
         if truth is not None:
             report["session"]["world"] = truth.world
-            score_against_truth(report, survey, truth)
-            if "merge" in report:
-                from roverscan.team.scoring import score_merge
-
-                score_merge(report["merge"], {m.rover_id: m.slam for m in rover_maps}, truth)
+            score_report(report, survey, truth)
     else:
         warnings.append("no rover had horizontal scans: nothing to map")
 
