@@ -101,3 +101,25 @@ def test_each_point_knows_the_direction_towards_the_lidar_that_measured_it() -> 
     merged = merge_clouds([cloud, cloud])
     assert merged.view is not None and np.allclose(merged.view, [[0.0, -1.0, 0.0]])
     assert cloud.select(np.array([False])).view is not None
+
+
+def test_the_precise_face_behind_a_thin_wall_does_not_cut_its_far_face() -> None:
+    # A 15 cm partition: its corridor face y = 2.15 measured from 1.2 m (σ 0.5 mm), its room face
+    # y = 2.0 only from 7 m (σ 7 cm). The room face's far samples behind it reach the corridor
+    # face's cells along their rays and in front of it they do not: cut by it, the room face's
+    # samples left lie in front of it. Measured from the other side, the corridor face is not the
+    # surface those samples saw.
+    rng = np.random.default_rng(6)
+    corridor = wall_samples(np.array([0.5, 3.35, 1.0]), 6000, 2.15, rng)
+    room = wall_samples(np.array([0.5, -5.0, 1.0]), 6000, 2.0, rng)
+    points, origins, sigma = (np.concatenate([a, b]) for a, b in zip(corridor, room, strict=True))
+    cut = best_measurements(points, origins, sigma, PRECISE, cell_m=0.025)
+    assert np.mean(points[6000:][cut[6000:], 1]) < 2.0 - 0.03  # the bias the cut leaves
+    keep = best_measurements(points, origins, sigma, PRECISE, cell_m=0.025, max_ray_angle_deg=90.0)
+    assert keep[:6000].all() and keep[6000:].all()
+    # ... while far samples of a face measured precisely from its own side still give way.
+    near = wall_samples(np.array([0.5, 1.0, 1.0]), 4000, 2.0, rng)
+    far = wall_samples(np.array([0.5, -3.0, 1.0]), 4000, 2.0, rng)
+    points, origins, sigma = (np.concatenate([a, b]) for a, b in zip(near, far, strict=True))
+    keep = best_measurements(points, origins, sigma, PRECISE, max_ray_angle_deg=90.0)
+    assert keep[:4000].all() and keep[4000:].mean() < 0.05

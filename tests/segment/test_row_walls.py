@@ -367,3 +367,46 @@ def test_another_rover_seen_along_its_path_is_no_row_wall() -> None:
     assert ends == [0.0, 12.0]
     length = measure_space(segmentation, path_xy=np.vstack(paths)).value("length")
     assert length is not None and abs(length - LENGTH) < 0.002
+
+
+def test_a_far_face_seen_by_the_horizontal_lidar_alone_is_a_wall_plane_on_its_whole_layer() -> None:
+    # A room face at y = -0.15 (behind the corridor wall y = 0, 15 cm thick) seen by the
+    # horizontal lidar alone from 6 m: a layer of returns at the scanner's height, σ 6 cm across
+    # it. A low shelf swept by the vertical lidar seeds the scanner-height plane, which takes all
+    # those returns. Its far returns in a straight run seen from one side are a wall plane of
+    # their own (``far_strips``), fitted to the whole layer: on the face, not the layer's middle.
+    base = corridor_cloud(end_sigma_m=0.0005)
+    rng = np.random.default_rng(4)
+    n, m = 250, 3000
+    shelf = np.column_stack([rng.uniform(4.0, 6.0, n), rng.uniform(0.3, 0.9, n), np.full(n, SCANNER_Z)])
+    face = np.column_stack(
+        [rng.uniform(1.0, 11.0, m), -0.15 + rng.normal(0.0, 0.06, m), np.full(m, SCANNER_Z)]
+    )
+    points = np.vstack([base.points, shelf, face])
+    source = np.concatenate(
+        [
+            base.source,
+            np.full(n, PointSource.VERTICAL, np.uint8),
+            np.full(m, PointSource.HORIZONTAL, np.uint8),
+        ]
+    )
+    assert base.range_sigma_m is not None
+    sigma = np.concatenate([base.range_sigma_m, np.full(n, 0.002), np.full(m, 0.06)])
+    view = np.zeros((len(points), 3))
+    view[:, 2] = 1.0
+    view[-m:] = [0.0, -1.0, 0.0]  # seen from the room, y < -0.15
+    cloud = Cloud(points, source, np.ones(len(points), np.int64), 0.02, len(points), view, sigma)
+
+    def room_faces(params: SegmentationParams) -> list:
+        seg = segment_planes(cloud, params)
+        return [
+            p
+            for p in seg.of_kind(PlaneKind.WALL)
+            if abs(p.normal[1]) > 0.99 and abs(abs(p.offset_m) - 0.15) < 0.05
+        ]
+
+    faces = room_faces(SegmentationParams())
+    assert len(faces) == 1 and faces[0].far_strip
+    assert abs(abs(faces[0].offset_m) - 0.15) < 0.005
+    assert len(faces[0].inliers) > 0.9 * m
+    assert room_faces(SegmentationParams(far_strips=False)) == []

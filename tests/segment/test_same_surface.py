@@ -86,3 +86,28 @@ def test_a_tilted_strip_of_the_far_face_18_cm_off_is_merged_by_heading() -> None
     assert merged(SegmentationParams()) == 1
     assert merged(SegmentationParams(same_surface_max_m=0.15)) == 2  # the gap beyond the cap
     assert merged(SegmentationParams(plumb_walls=False)) == 2  # 5° apart as fitted
+
+
+def test_a_far_face_is_fitted_to_its_whole_layer_not_to_the_band_it_was_found_in() -> None:
+    # A face y = 4 seen only from 7 m (σ 7 cm across it). RANSAC left its plane 4 cm in front of
+    # the face, and the band (at most 8 cm) holds the layer's front part there; the points behind
+    # lie in no plane. Fitted to the band, the plane stays in front of the face; fitted to the
+    # whole layer within three σ of each point (``whole_layer_fit``), it is on the face.
+    from roverscan.segment.planes import PlaneKind, SegmentationParams, _Fragment, _refit_unambiguous
+
+    rng = np.random.default_rng(7)
+    n = 6000
+    points = np.column_stack(
+        [rng.uniform(0.0, 8.0, n), 4.0 + rng.normal(0.0, 0.07, n), rng.uniform(0.0, 3.0, n)]
+    )
+    sigma = np.full(n, 0.07)
+    view = np.tile([0.0, -1.0, 0.0], (n, 1))  # seen from y < 4
+    band = np.flatnonzero(np.abs(points[:, 1] - 3.96) < 0.08)
+
+    def fitted(params: SegmentationParams) -> float:
+        face = _Fragment(np.array([0.0, 1.0, 0.0]), 3.96, band, band)
+        _refit_unambiguous(points, [face], [PlaneKind.WALL], params, sigma, None, view)
+        return face.offset
+
+    assert abs(fitted(SegmentationParams(whole_layer_fit=False)) - 4.0) > 0.01
+    assert abs(fitted(SegmentationParams()) - 4.0) < 0.005

@@ -57,6 +57,10 @@ class PointSource(IntEnum):
 BEST_OF_CELL_M = 0.025
 # Samples within this factor of the lidar's near-range σ count as precise (0.5 mm → 2 mm).
 PRECISE_SIGMA_FACTOR = 4.0
+# A cell's better samples cut a far sample only when its ray is within this angle of theirs: the
+# precise face behind a 0.15 m partition, measured from the corridor, is not the room face a far
+# sample from the room saw (cut by it, that face's far returns lay +6 cm towards the rover).
+BEST_RAY_ANGLE_DEG: float | None = 90.0
 
 # Repeated sweeps while the rover stands still are combined per beam direction (None: not).
 STANDSTILL: StandstillParams | None = StandstillParams()
@@ -197,13 +201,15 @@ def build_cloud(
     progress: ProgressCallback | None = None,
     best_of_cell_m: float = BEST_OF_CELL_M,
     standstill: StandstillParams | None = STANDSTILL,
+    best_ray_angle_deg: float | None = BEST_RAY_ANGLE_DEG,
 ) -> Cloud:
     """Build one rover's map-frame cloud from both lidars, each sample placed with its own pose.
 
     ``pose_at(times (M,)) -> (M, 3)`` gives base_link's map pose (x, y, yaw) at any time, e.g.
     interpolated from the SLAM trajectory; samples whose pose is not finite are dropped.
     Where a surface was seen from near and from far, only its best measurements are kept
-    (``best_measurements`` on cells of ``best_of_cell_m``; ≤ 0 keeps every sample).
+    (``best_measurements`` on cells of ``best_of_cell_m``; ≤ 0 keeps every sample), by better
+    samples whose rays lie within ``best_ray_angle_deg`` of the sample's (None: any).
     While the rover stands still, each lidar's repeated sweeps are combined per beam direction
     (``roverscan.cloud.standstill``; ``standstill=None`` keeps every sample): one sample per
     direction with its reduced range σ, standing for the samples behind it.
@@ -298,7 +304,9 @@ def build_cloud(
         precise = PRECISE_SIGMA_FACTOR * max(
             rover.horizontal_lidar.spec.near_sigma_m, rover.vertical_lidar.spec.near_sigma_m
         )
-        best = best_measurements(in_map, origins, sigmas, precise, best_of_cell_m)
+        best = best_measurements(
+            in_map, origins, sigmas, precise, best_of_cell_m, max_ray_angle_deg=best_ray_angle_deg
+        )
         in_map, source, origins, sigmas = in_map[best], source[best], origins[best], sigmas[best]
         times, weights = times[best], weights[best]
     towards = origins - in_map

@@ -107,6 +107,7 @@ def best_measurements(
     reach_sigmas: float = 3.0,
     steps: int = 25,
     chunk: int = 100_000,
+    max_ray_angle_deg: float | None = None,
 ) -> NDArray[np.bool_]:
     """Which samples to keep so that a surface seen from near is not blurred by its far samples.
 
@@ -119,6 +120,10 @@ def best_measurements(
     about it. A surface seen
     only from far keeps its best samples, whatever their range, and a sample is never judged by
     a different surface beside it, only by one along its ray.
+
+    With ``max_ray_angle_deg``, a cell's better samples count only when the sample's ray is within
+    that angle of their mean ray: the precise face behind a thin wall, measured from its other
+    side, is not the surface this sample saw.
     """
     p = np.asarray(points, dtype=np.float64)
     o = np.asarray(origins, dtype=np.float64)
@@ -149,8 +154,22 @@ def best_measurements(
     keys_all = cell_keys(p)
     offsets = np.linspace(-reach_sigmas, reach_sigmas, steps)
     classes = np.unique(rank)
+    rays_all = None
+    if max_ray_angle_deg is not None:
+        rays_all = p - o
+        rays_all /= np.maximum(np.linalg.norm(rays_all, axis=1), 1e-9)[:, None]
+        cos_limit = float(np.cos(np.radians(max_ray_angle_deg)))
     for k in classes[1:]:
-        better_cells = np.unique(keys_all[rank <= max(k - 2, 0)])
+        better = rank <= max(k - 2, 0)
+        better_cells, inverse = np.unique(keys_all[better], return_inverse=True)
+        if rays_all is not None:
+            cell_ray: FloatArray = np.column_stack(
+                [
+                    np.bincount(inverse.ravel(), weights=rays_all[better, j], minlength=len(better_cells))
+                    for j in range(3)
+                ]
+            ).astype(np.float64)
+            cell_ray /= np.maximum(np.linalg.norm(cell_ray, axis=1), 1e-12)[:, None]
         members = np.flatnonzero(rank == k)
         for start in range(0, len(members), chunk):
             idx = members[start : start + chunk]
@@ -159,5 +178,8 @@ def best_measurements(
             along = offsets[:, None, None] * (s[idx, None] * ray)[None]  # (steps, m, 3)
             keys = cell_keys(p[idx][None] + along)
             at = np.minimum(np.searchsorted(better_cells, keys), len(better_cells) - 1)
-            keep[idx] = ~(better_cells[at] == keys).any(axis=0)
+            hit = better_cells[at] == keys
+            if rays_all is not None:
+                hit &= np.einsum("smj,mj->sm", cell_ray[at], ray) >= cos_limit
+            keep[idx] = ~hit.any(axis=0)
     return keep

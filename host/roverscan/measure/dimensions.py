@@ -163,15 +163,15 @@ def _supported_walls(
 def _row_walls(
     walls: list[Plane], best: list[Plane], params: MeasureParams, point_sigma: np.ndarray | None = None
 ) -> list[Plane]:
-    """Plumb planes through horizontal-lidar rows that may bound the survey: long enough, and no
-    rougher than a bounding wall may be (``_supported_walls``' rms rule)."""
+    """Plumb planes through horizontal-lidar rows (near, or a far face's strip) that may bound the
+    survey: long enough, and no rougher than a bounding wall may be (``_supported_walls``' rms rule)."""
     if not best:
         return []
     reference = max(best, key=lambda w: len(w.inliers))
     return [
         w
         for w in walls
-        if w.horizontal_row
+        if (w.horizontal_row or w.far_strip)
         and w.size_m[0] >= params.min_wall_length_m
         and w.rms_m <= _max_rms(w, reference, params, point_sigma)
     ]

@@ -143,6 +143,22 @@ class SegmentationParams:
     same_surface_max_m: float = 0.2
     consistency_k: float = 3.0
     consistency_floor_m: float = 0.01
+    # A far face (a wall plane whose members spread by far_face_sigma_m or more, robust σ) is
+    # fitted, last, to its whole layer of returns: every point within its members' extent, seen
+    # from its side, that no other plane holds (the scanner-height plane's aside), within
+    # consistency_k of its own σ across the plane (iterated), not only to its band.
+    whole_layer_fit: bool = True
+    far_face_sigma_m: float = 0.01
+    # A far face seen by the horizontal lidar alone is a layer of returns at the scanner's height,
+    # which the scanner-height plane holds: straight runs of its far returns (far_face_sigma_m or
+    # more), within far_strip_k of their σ of a line, seen from one side, at least this long and
+    # this many, become wall planes of their own.
+    far_strips: bool = True
+    far_strip_k: float = 2.5
+    far_strip_min_points: int = 300
+    far_strip_min_length_m: float = 2.0
+    far_strip_gap_m: float = 0.5
+    far_strip_min_side_share: float = 0.9
     seed: int = 0
 
 
@@ -164,6 +180,9 @@ class Plane:
     # bound it and give its heading but are not labelled with it. They count in ``extent`` and in
     # the plane's wall segments.
     reach: IndexArray | None = None
+    # Fitted to the far returns of the horizontal lidar alone (``far_strips``): a far face at the
+    # scanner's height, one row high.
+    far_strip: bool = False
 
     @property
     def size_m(self) -> tuple[float, float]:
@@ -186,6 +205,7 @@ class Plane:
             "centroid_m": [round(float(c), 3) for c in self.centroid],
             "rms_m": round(self.rms_m, 4),
             **({"seen_by": "horizontal lidar row"} if self.horizontal_row else {}),
+            **({"seen_by": "horizontal lidar from far"} if self.far_strip else {}),
         }
 
 
@@ -396,6 +416,10 @@ class _Fragment:
     members: IndexArray  # every point labelled with this plane
     horizontal_row: bool = False  # a plumb plane through one row of horizontal-lidar returns
     reach: IndexArray | None = None  # farther returns along a row's face: its extent, no label
+    # The points its rms is taken over when not its fit: a far face fitted to its whole layer is
+    # as rough as its own labelled points, not as the layer's far tails.
+    rms_of: IndexArray | None = None
+    far_strip: bool = False  # through the far returns of the horizontal lidar alone
 
 
 def _extract(
@@ -686,6 +710,90 @@ def _row_walls(
     return fragments
 
 
+def _far_strips(
+    points: FloatArray,
+    candidates: IndexArray,
+    sigma: FloatArray,
+    view: FloatArray | None,
+    params: SegmentationParams,
+    rng: np.random.Generator,
+) -> list[_Fragment]:
+    """Plumb wall planes through straight runs of far horizontal-lidar returns (``far_strips``).
+
+    A face the vertical lidar never swept, seen by the horizontal lidar from 5–8 m, is one layer
+    of returns at the scanner's height, ±5–8 cm across (σ along the ray): a line in x–y through a
+    scatter, which the scanner-height plane takes. Lines are found by 2D RANSAC with each return's
+    own σ as its inlier distance (``far_strip_k`` of it, at least ``consistency_floor_m``), refitted
+    to those within it, kept to the returns seen from the side most of them were seen from (the two
+    faces of a partition are seen from opposite sides), and cut at gaps of ``far_strip_gap_m``;
+    the longest run of at least ``far_strip_min_length_m`` and ``far_strip_min_points`` becomes a
+    wall plane through the line.
+    """
+    pool = candidates
+    fragments: list[_Fragment] = []
+    failures = 0
+    while len(pool) >= params.far_strip_min_points and failures < params.max_row_failures:
+        xy = points[pool, :2]
+        limit = params.far_strip_k * np.maximum(sigma[pool], params.consistency_floor_m)
+        pick = (
+            np.arange(len(pool))
+            if len(pool) <= params.ransac_sample_points
+            else rng.choice(len(pool), params.ransac_sample_points, replace=False)
+        )
+        normals, offsets = _line_hypotheses(xy[pick], params.row_iterations, rng)
+        if len(normals) == 0:
+            break
+        support = np.count_nonzero(np.abs(xy[pick] @ normals.T - offsets) < limit[pick, None], axis=0)
+        best = int(np.argmax(support))
+        normal2, offset = normals[best], float(offsets[best])
+        on_line = np.flatnonzero(np.abs(xy @ normal2 - offset) < limit)
+        for _ in range(5):
+            if len(on_line) < 3:
+                break
+            if view is not None:
+                front = view[pool[on_line], :2] @ normal2 > 0.0
+                side = front if np.count_nonzero(front) * 2 >= len(front) else ~front
+                on_line = on_line[side]
+            if len(on_line) < 3:
+                break
+            normal3, offset, _ = fit_plane(points[pool[on_line]], plumb=True)
+            normal2 = normal3[:2]
+            on_line = np.flatnonzero(np.abs(xy @ normal2 - offset) < limit)
+        if view is not None and len(on_line):
+            front = view[pool[on_line], :2] @ normal2 > 0.0
+            major = front if np.count_nonzero(front) * 2 >= len(front) else ~front
+            one_sided = bool(np.count_nonzero(major) >= params.far_strip_min_side_share * len(on_line))
+            on_line = on_line[major]
+        else:
+            one_sided = True
+        tangent = np.array([-normal2[1], normal2[0]])
+        u = xy[on_line] @ tangent
+        order = np.argsort(u)
+        runs = np.split(order, np.flatnonzero(np.diff(u[order]) > params.far_strip_gap_m) + 1)
+        longest = max(runs, key=lambda r: float(u[r].max() - u[r].min()) if len(r) else 0.0)
+        run_length = float(u[longest].max() - u[longest].min()) if len(longest) else 0.0
+        taken = np.zeros(len(pool), dtype=bool)
+        if (
+            one_sided
+            and len(longest) >= params.far_strip_min_points
+            and run_length >= params.far_strip_min_length_m
+        ):
+            failures = 0
+            members = pool[on_line[longest]]
+            normal = np.array([normal2[0], normal2[1], 0.0])
+            fragments.append(
+                _Fragment(
+                    normal, float(points[members].mean(axis=0) @ normal), members, members, far_strip=True
+                )
+            )
+            taken[on_line[longest]] = True
+        else:
+            failures += 1
+            taken[on_line] = True
+        pool = pool[~taken]
+    return fragments
+
+
 def _merge_coplanar(
     points: FloatArray, fragments: list[_Fragment], params: SegmentationParams
 ) -> list[_Fragment]:
@@ -793,6 +901,7 @@ def _refit_unambiguous(
     params: SegmentationParams,
     range_sigma: FloatArray | None = None,
     source: Any = None,
+    view: FloatArray | None = None,
 ) -> None:
     """Final least-squares fit of every plane on the points that lie near it and near no other plane.
 
@@ -858,6 +967,62 @@ def _refit_unambiguous(
                 f.fit, f.normal, f.offset = _consistent_with_sigma(
                     points, own, range_sigma, params.plumb_walls, params
                 )
+    if range_sigma is not None and params.whole_layer_fit:
+        _fit_far_faces_to_layer(points, fragments, kinds, aside, params, range_sigma, view)
+
+
+def _fit_far_faces_to_layer(
+    points: FloatArray,
+    fragments: list[_Fragment],
+    kinds: list[PlaneKind],
+    aside: list[bool],
+    params: SegmentationParams,
+    range_sigma: FloatArray,
+    view: FloatArray | None,
+) -> None:
+    """Fit every far face to its whole layer of returns (``SegmentationParams.whole_layer_fit``).
+
+    A face seen from 6–8 m is a layer of returns ±6–8 cm thick (σ along the ray); its band (at
+    most ``max_band_m``) holds the middle of the layer where RANSAC first placed it, and other
+    planes (the scanner-height plane, an end wall) hold parts of it: the fit follows the band,
+    not the face. Here a far face takes every point of its side within its members' extent that
+    no other plane holds (the scanner-height plane's excepted), trimmed symmetrically at
+    ``consistency_k`` of each point's own σ across the face (σ · |cos incidence|, at least
+    ``consistency_floor_m``), iterated from its plane.
+    """
+    owner = np.full(len(points), -1, dtype=np.int64)
+    for i, f in enumerate(fragments):
+        if not (aside[i] and not f.horizontal_row):
+            owner[f.members] = i
+    for i, (f, kind) in enumerate(zip(fragments, kinds, strict=True)):
+        if kind != PlaneKind.WALL or f.horizontal_row or len(f.fit) < 3:
+            continue
+        if _robust_sigma(points, f) < params.far_face_sigma_m:
+            continue
+        normal, offset = f.normal, f.offset
+        members = points[f.members]
+        u = np.cross(UP, _plumb(normal))
+        along, up = members @ u, members[:, 2]
+        free = (owner == -1) | (owner == i)
+        if view is not None:
+            front = float(np.mean(view[f.members] @ normal > 0.0)) >= 0.5
+            free &= (view @ normal > 0.0) == front
+        pu, pz = points @ u, points[:, 2]
+        free &= (pu >= along.min()) & (pu <= along.max()) & (pz >= up.min()) & (pz <= up.max())
+        candidates = np.flatnonzero(free)
+        across = range_sigma[candidates]
+        if view is not None:
+            across = across * np.abs(view[candidates] @ normal)
+        limit = params.consistency_k * np.maximum(across, params.consistency_floor_m)
+        fit = f.fit
+        for _ in range(8):
+            keep = candidates[np.abs(points[candidates] @ normal - offset) <= limit]
+            if len(keep) < 3 or np.array_equal(keep, fit):
+                break
+            fit = keep
+            normal, offset = _fit_fragment(points, fit, params.plumb_walls)
+        f.fit, f.normal, f.offset = fit, normal, offset
+        f.rms_of = np.intersect1d(fit, f.members)
 
 
 def _at_scanner_height(f: _Fragment, horizontal: NDArray[np.bool_], params: SegmentationParams) -> bool:
@@ -939,7 +1104,13 @@ def _merge_same_surface(
                 fit = np.concatenate([a.fit, b.fit])
                 normal = _orient(fit_plane(points[fit], plumb=params.plumb_walls)[0])
                 members = np.concatenate([a.members, b.members])
-                fragments[i] = _Fragment(normal, float(points[fit].mean(axis=0) @ normal), fit, members)
+                fragments[i] = _Fragment(
+                    normal,
+                    float(points[fit].mean(axis=0) @ normal),
+                    fit,
+                    members,
+                    far_strip=a.far_strip and b.far_strip,
+                )
                 del fragments[j]
                 del kinds[j]
                 merged = True
@@ -979,7 +1150,9 @@ def _split_by_view(
             if len(fit) < 3:
                 fit = members
             offset = float(points[fit].mean(axis=0) @ f.normal)
-            fragment = _Fragment(f.normal.copy(), offset, fit, members, f.horizontal_row)
+            fragment = _Fragment(
+                f.normal.copy(), offset, fit, members, f.horizontal_row, far_strip=f.far_strip
+            )
             if j == i:
                 fragments[i] = fragment
             else:
@@ -1084,6 +1257,23 @@ def segment_planes(
             f.fit = f.fit[~in_row[f.fit]]
         # A plane left with too few points to fit (all its fit was rows) is dropped.
         fragments = [f for f in fragments if len(f.fit) >= 3] + rows
+    if source is not None and range_sigma is not None and params.far_strips:
+        # A far face seen by the horizontal lidar alone lies in the scanner-height plane.
+        horizontal = np.asarray(source) == PointSource.HORIZONTAL
+        strips: list[_Fragment] = []
+        for f in fragments:
+            if f.horizontal_row or not _at_scanner_height(f, horizontal, params):
+                continue
+            far = f.members[horizontal[f.members] & (range_sigma[f.members] >= params.far_face_sigma_m)]
+            found = _far_strips(p, far, range_sigma, view, params, np.random.default_rng(params.seed + 2))
+            if found:
+                in_strip = np.zeros(len(p), dtype=bool)
+                for g in found:
+                    in_strip[g.members] = True
+                f.members = f.members[~in_strip[f.members]]
+                f.fit = f.fit[~in_strip[f.fit]]
+                strips += found
+        fragments = [f for f in fragments if len(f.fit) >= 3] + strips
     for f in fragments:
         f.normal = _orient(f.normal)
         f.offset = float(p[f.fit].mean(axis=0) @ f.normal)
@@ -1093,13 +1283,14 @@ def segment_planes(
 
     if params.merge_same_surface:
         _merge_same_surface(p, view, fragments, kinds, params)
-    _refit_unambiguous(p, fragments, kinds, params, range_sigma, source)
+    _refit_unambiguous(p, fragments, kinds, params, range_sigma, source, view)
     planes: list[Plane] = []
     order = sorted(range(len(fragments)), key=lambda i: -len(fragments[i].members))
     for i in order:
         f, kind = fragments[i], kinds[i]
         fit_points = p[f.fit]
-        rms = float(np.sqrt(np.mean((fit_points @ f.normal - f.offset) ** 2)))
+        rough = p[f.rms_of] if f.rms_of is not None and len(f.rms_of) >= 3 else fit_points
+        rms = float(np.sqrt(np.mean((rough @ f.normal - f.offset) ** 2)))
         members = np.sort(f.members)
         reach = f.reach if f.reach is not None else np.zeros(0, dtype=np.int64)
         axes, extent = _axes_and_extent(p[np.union1d(members, reach)], f.normal, kind)
@@ -1116,6 +1307,7 @@ def segment_planes(
                 rms,
                 f.horizontal_row,
                 reach if len(reach) else None,
+                f.far_strip,
             )
         )
     if not planes:
