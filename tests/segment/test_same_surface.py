@@ -41,11 +41,15 @@ def test_slices_of_one_far_face_are_merged_and_lie_on_the_face() -> None:
     rng = np.random.default_rng(7)
     cloud = cloud_of([far_face(rng, 30_000, 0.07, 0.0, -1.0)], [0.07])
     merged = segment_planes(cloud).of_kind(PlaneKind.WALL)
-    sliced = segment_planes(cloud, SegmentationParams(merge_same_surface=False)).of_kind(PlaneKind.WALL)
+    params = SegmentationParams(merge_same_surface=False, whole_layer_fit=False)
+    sliced = segment_planes(cloud, params).of_kind(PlaneKind.WALL)
     assert len(sliced) >= 2  # 7 cm of noise against a 3 cm RANSAC threshold and an 8 cm band
     assert len(merged) == 1
     assert abs(float(merged[0].centroid[0])) < 0.01
     assert max(abs(float(w.centroid[0])) for w in sliced) > 0.03
+    # Unmerged, each slice fitted to the whole layer (the others' points included) lies on the face.
+    layered = segment_planes(cloud, SegmentationParams(merge_same_surface=False)).of_kind(PlaneKind.WALL)
+    assert max(abs(float(w.centroid[0])) for w in layered) < 0.01
 
 
 def test_the_two_faces_of_a_partition_seen_from_both_sides_stay_two_planes() -> None:
@@ -111,3 +115,32 @@ def test_a_far_face_is_fitted_to_its_whole_layer_not_to_the_band_it_was_found_in
 
     assert abs(fitted(SegmentationParams(whole_layer_fit=False)) - 4.0) > 0.01
     assert abs(fitted(SegmentationParams()) - 4.0) < 0.005
+
+
+def test_the_whole_layer_includes_a_parallel_slice_of_it_but_not_the_floor_at_its_foot() -> None:
+    # The same face, its layer's back tail (beyond 4.04 m) held by a parallel plane of its own (a
+    # slice RANSAC took, or a plane through a door's jambs inside the wall), and a floor whose
+    # points in front of the face lie within the face's extent: the slice's points are part of
+    # the layer, the floor's are not.
+    from roverscan.segment.planes import PlaneKind, SegmentationParams, _Fragment, _refit_unambiguous
+
+    rng = np.random.default_rng(8)
+    n, m = 6000, 4000
+    face = np.column_stack(
+        [rng.uniform(0.0, 8.0, n), 4.0 + rng.normal(0.0, 0.07, n), rng.uniform(0.0, 3.0, n)]
+    )
+    floor = np.column_stack([rng.uniform(0.0, 8.0, m), rng.uniform(3.0, 4.0, m), rng.normal(0.0, 0.005, m)])
+    points = np.vstack([face, floor])
+    sigma = np.concatenate([np.full(n, 0.07), np.full(m, 0.07)])
+    view = np.tile([0.0, -1.0, 0.0], (n + m, 1))
+    view[n:] = [0.0, -0.6, 0.8]
+    band = np.flatnonzero(np.abs(points[:n, 1] - 3.96) < 0.08)
+    tail = np.flatnonzero(points[:n, 1] >= 3.96 + 0.08)
+    on_floor = np.arange(n, n + m)
+    wall = _Fragment(np.array([0.0, 1.0, 0.0]), 3.96, band, band)
+    slice_ = _Fragment(np.array([0.0, 1.0, 0.0]), 4.1, tail, tail)
+    ground = _Fragment(np.array([0.0, 0.0, 1.0]), 0.0, on_floor, on_floor)
+    kinds = [PlaneKind.WALL, PlaneKind.WALL, PlaneKind.FLOOR]
+    _refit_unambiguous(points, [wall, slice_, ground], kinds, SegmentationParams(), sigma, None, view)
+    assert abs(wall.offset - 4.0) < 0.005
+    assert not np.isin(on_floor, wall.fit).any()

@@ -145,10 +145,11 @@ class SegmentationParams:
     consistency_floor_m: float = 0.01
     # A far face (a wall plane whose members spread by far_face_sigma_m or more, robust σ) is
     # fitted, last, to its whole layer of returns: every point within its members' extent, seen
-    # from its side, that no other plane holds (the scanner-height plane's aside), within
+    # from its side, that no other plane holds but the scanner-height plane and parallel walls, within
     # consistency_k of its own σ across the plane (iterated), not only to its band.
     whole_layer_fit: bool = True
     far_face_sigma_m: float = 0.01
+    far_face_parallel_deg: float = 10.0  # wall planes this parallel may hold parts of its layer
     # A far face seen by the horizontal lidar alone is a layer of returns at the scanner's height,
     # which the scanner-height plane holds: straight runs of its far returns (far_face_sigma_m or
     # more), within far_strip_k of their σ of a line, seen from one side, at least this long and
@@ -986,7 +987,9 @@ def _fit_far_faces_to_layer(
     most ``max_band_m``) holds the middle of the layer where RANSAC first placed it, and other
     planes (the scanner-height plane, an end wall) hold parts of it: the fit follows the band,
     not the face. Here a far face takes every point of its side within its members' extent that
-    no other plane holds (the scanner-height plane's excepted), trimmed symmetrically at
+    no other plane holds but the scanner-height plane and the walls parallel to it (within
+    ``far_face_parallel_deg``: slices of its layer, a plane through a door's jambs that took the
+    layer's back tail), trimmed symmetrically at
     ``consistency_k`` of each point's own σ across the face (σ · |cos incidence|, at least
     ``consistency_floor_m``), iterated from its plane.
     """
@@ -994,6 +997,7 @@ def _fit_far_faces_to_layer(
     for i, f in enumerate(fragments):
         if not (aside[i] and not f.horizontal_row):
             owner[f.members] = i
+    cos_parallel = np.cos(np.radians(params.far_face_parallel_deg))
     for i, (f, kind) in enumerate(zip(fragments, kinds, strict=True)):
         if kind != PlaneKind.WALL or f.horizontal_row or len(f.fit) < 3:
             continue
@@ -1004,6 +1008,14 @@ def _fit_far_faces_to_layer(
         u = np.cross(UP, _plumb(normal))
         along, up = members @ u, members[:, 2]
         free = (owner == -1) | (owner == i)
+        # Parallel wall planes hold parts of the same layer (a slice of its back tail, a plane
+        # through a door's jambs inside the wall that took the tail behind it): left out, the
+        # layer is cut on one side. Perpendicular ones (end walls) lie in front of the face near
+        # the corners, and floor and ceiling in front of it at its foot and head: they stay out.
+        for j, g in enumerate(fragments):
+            if j != i and kinds[j] == PlaneKind.WALL and not g.horizontal_row:
+                if abs(float(_plumb(g.normal) @ _plumb(normal))) >= cos_parallel:
+                    free[g.members] = True
         if view is not None:
             front = float(np.mean(view[f.members] @ normal > 0.0)) >= 0.5
             free &= (view @ normal > 0.0) == front
