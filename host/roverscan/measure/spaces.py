@@ -7,8 +7,9 @@ within ``wall_search_m`` of that edge, facing into the space and running along i
 ``min_overlap_fraction`` of the space's other extent. The dimension is the
 plane-to-plane distance of the two faces' planes (``wall_pair_distance``: with the wall family's
 normal where a far face's own fit is tilted by its range noise; a face whose wall plane also holds
-a face seen from its other side is taken on its own points); the longer one is ``<space>.length``, the shorter
-``<space>.width``; ``<space>.height`` is floor to ceiling above the space's centre.
+a face seen from its other side is taken on its own points, and the distance at them: its tilt
+holds only there); the longer one is ``<space>.length``, the shorter ``<space>.width``;
+``<space>.height`` is floor to ceiling above the space's centre.
 
 Openings are named ``door-1``, ``window-1``, … in the order of the wall faces that hold them, and
 along each face; an opening found on both faces of one wall counts once (the face with more
@@ -125,6 +126,24 @@ def _face_plane(segmentation: Segmentation, segments: list[WallSegment], face: W
     )
 
 
+def _pair_distance(
+    a: Plane, b: Plane, direction: np.ndarray, own: list[bool], max_own_tilt_deg: float = 1.0
+) -> float:
+    """Distance between a space's two bounding faces' planes (``wall_pair_distance``); where one
+    face alone is taken on its own points (``_face_plane``) and both lie within
+    ``max_own_tilt_deg`` of the family, at that face: the other plane's
+    distance from its points' centroid. A plane through one face's points holds only there: its
+    tilt, a few tenths of a degree from a far face's range noise, would otherwise be carried to the
+    other plane's centroid, which for a wall running on through other spaces lies outside this
+    one."""
+    cos_limit = math.cos(math.radians(max_own_tilt_deg))
+    tilted = min(abs(float(a.normal @ direction)), abs(float(b.normal @ direction))) < cos_limit
+    if own[0] == own[1] or tilted:
+        return wall_pair_distance(a, b, direction, max_own_tilt_deg)
+    face, plane = (a, b) if own[0] else (b, a)
+    return abs(float(plane.signed_distance(face.centroid[None])[0]))
+
+
 def measure_spaces(
     spaces: list[Space],
     segmentation: Segmentation,
@@ -174,12 +193,13 @@ def measure_spaces(
                 failures.append(f"no bounding wall face on {sides} along {bearing:.1f}°")
                 continue
             a, b = (_face_plane(segmentation, segments, face) for face in (lo, hi))
+            own = [plane is not segmentation.planes[face.plane_index] for plane, face in ((a, lo), (b, hi))]
             across.append(other)
             middle = 0.5 * sum(float(f.point_at(0.5 * (f.u_min_m + f.u_max_m)) @ d[:2]) for f in (lo, hi))
             centres.append((d[:2], middle))
             spans.append(
                 (
-                    wall_pair_distance(a, b, d),
+                    _pair_distance(a, b, d, own),
                     f"plane-to-plane distance between the space's bounding wall faces along {bearing:.1f}° "
                     f"({lo.points} and {hi.points} points)",
                 )
