@@ -165,3 +165,31 @@ def test_a_pair_with_a_far_face_is_measured_along_the_family_direction() -> None
     width = measure_space(segmentation, path_xy=path, point_sigma=sigma).value("width")
     assert width is not None and abs(width - 19.2) < 0.002
     assert abs(plane_distance(outer_a, outer_b) - 19.2) > 0.02
+
+
+def test_an_outer_wall_fitted_to_its_whole_layer_in_a_merged_survey_bounds_the_survey() -> None:
+    # A far face fitted to its whole layer has an rms near its points' σ, and more where the
+    # passes of several rovers disagree: the three-rover new building's south wall, rms 71.0 mm
+    # against its points' σ of 65.5 mm (1.0 times that plus 5 mm: 70.5 mm, refused).
+    def with_points(plane: Plane, first: int) -> Plane:
+        plane.inliers = np.arange(first, first + len(plane.inliers))
+        plane.centroid = plane.centroid.copy()
+        plane.centroid[0] = 27.5 if abs(plane.normal[1]) > 0.5 else plane.centroid[0]
+        return plane
+
+    planes = [
+        with_points(wall(None, 8.4, 90_000, 0.002, 50.0), 0),
+        with_points(wall(None, 10.8, 90_000, 0.002, 50.0), 90_000),
+        with_points(wall(None, 0.0, 20_000, 0.071, 50.0), 180_000),
+        with_points(wall(None, 19.2, 10_000, 0.070, 45.0), 200_000),
+        *(
+            with_points(wall(x, None, 3000, 0.004, 19.2), 210_000 + 3000 * k)
+            for k, x in enumerate((0.0, 55.0))
+        ),
+    ]
+    sigma = np.full(216_000, 0.0005)
+    sigma[180_000:210_000] = 0.0655
+    path = np.column_stack([np.linspace(1.0, 54.0, 200), 9.6 + 7.0 * np.sin(np.linspace(0, 20, 200))])
+    segmentation = Segmentation(planes, np.zeros(0, dtype=np.int64))
+    width = measure_space(segmentation, path_xy=path, point_sigma=sigma).value("width")
+    assert width is not None and abs(width - 19.2) < 1e-6

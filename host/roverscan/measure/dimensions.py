@@ -81,7 +81,10 @@ class MeasureParams:
     # rms is within this many times the rms of its own points' datasheet σ (plus the allowance):
     # an outer wall seen only from 6–8 m through doors is as rough as 1 % of that range, while a
     # plane gathered from a sill and reveals is rough although its points were measured precisely.
-    max_wall_rms_noise_factor: float = 1.0
+    # A far face fitted to its whole layer (trimmed at 3 of its points' σ) has an rms near that
+    # σ, plus the passes' disagreement in a merged survey (1.08 times it on the three-rover new
+    # building's south wall), hence 1.1.
+    max_wall_rms_noise_factor: float = 1.1
     # A wall whose points' range σ is this large (rms) was seen only from far: its own normal is
     # tilted by the noise and the parts of it seen through different doors (0.1–0.2° on the new
     # building's 45 m outer walls, whose centroids lie 8 m apart along them: 2.7 cm on the
