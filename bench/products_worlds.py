@@ -43,21 +43,14 @@ import numpy as np
 from roverscan import process
 from roverscan.config.team import default_team
 from roverscan.process import process_session
-from roverscan.scoring import survey_to_world, true_poses_at
+from roverscan.scoring import DIMENSION_TARGETS, dimension_kind, survey_to_world, true_poses_at
 from roverscan.session.reader import SessionReader
 from roverscan.sim.world import load_world
 
 WORLDS = ("corridor", "academic-block", "new-building", "featureless-corridor")
 
-# kind of figure -> (unit, target); errors of lengths in %, of everything else in cm.
-TARGETS: dict[str, tuple[str, float]] = {
-    "length": ("%", 0.2),
-    "width": ("cm", 1.0),
-    "height": ("cm", 1.0),
-    "opening width": ("cm", 2.0),
-    "opening height": ("cm", 2.0),
-    "wall RMSE": ("cm", 1.0),
-}
+# kind of figure -> (unit, target): the dimensions' targets and the wall points' (one rover).
+TARGETS: dict[str, tuple[str, float]] = {**DIMENSION_TARGETS, "wall RMSE": ("cm", 1.0)}
 
 
 @dataclass
@@ -78,21 +71,13 @@ class Figure:
         return abs(self.error) <= TARGETS[self.kind][1]
 
 
-def figure_kind(name: str) -> str:
-    """The target a dimension row is held to, from its name (``door-1.width``, ``room-1.length``)."""
-    space, _, measure = name.rpartition(".")
-    if space.startswith(("door-", "window-")):
-        return f"opening {measure}"
-    return measure
-
-
 def report_figures(world: str, seed: int, report: dict[str, Any]) -> list[Figure]:
     """The scored figures of one report."""
     figures = []
     for row in report["dimensions"]:
         if "truth_m" not in row:
             continue
-        kind = figure_kind(row["name"])
+        kind = dimension_kind(row["name"])
         if kind not in TARGETS:
             continue
         unit = TARGETS[kind][0]

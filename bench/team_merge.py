@@ -61,7 +61,7 @@ from roverscan.process import (
     score_report,
 )
 from roverscan.progress import silent
-from roverscan.scoring import survey_to_world, wall_cloud_error
+from roverscan.scoring import DIMENSION_TARGETS, dimension_kind, survey_to_world, wall_cloud_error
 from roverscan.session.reader import SessionReader
 from roverscan.sim.world import World, load_world, wall_slabs
 from roverscan.slam.se2 import compose
@@ -136,21 +136,8 @@ def end_wall_length_error(world: World, maps: list[RoverMap], survey, truth) -> 
     return end_x(maps[-1], length) - end_x(maps[0], 0.0)
 
 
-# kind of dimension -> (unit, target): lengths in %, everything else in cm (the products' targets).
-TARGETS: dict[str, tuple[str, float]] = {
-    "length": ("%", 0.2),
-    "width": ("cm", 1.0),
-    "height": ("cm", 1.0),
-    "opening width": ("cm", 2.0),
-    "opening height": ("cm", 2.0),
-}
+TARGETS: dict[str, tuple[str, float]] = DIMENSION_TARGETS
 WALL_TARGET_M = 0.02  # merged map's wall points, RMSE against the true faces
-
-
-def dimension_kind(name: str) -> str:
-    """The target a dimension row is held to, from its name (``door-1.width``, ``room-1.length``)."""
-    space, _, measure = name.rpartition(".")
-    return f"opening {measure}" if space.startswith(("door-", "window-")) else measure
 
 
 def placed_cloud_xy(survey: SurveyMap, m: RoverMap) -> np.ndarray:

@@ -21,6 +21,24 @@ if TYPE_CHECKING:
     from roverscan.sim.world import World
 
 
+# The 3D products' targets by kind of dimension -> (unit, target): errors of lengths in per cent,
+# of everything else in centimetres.
+DIMENSION_TARGETS: dict[str, tuple[str, float]] = {
+    "length": ("%", 0.2),
+    "width": ("cm", 1.0),
+    "height": ("cm", 1.0),
+    "opening width": ("cm", 2.0),
+    "opening height": ("cm", 2.0),
+}
+
+
+def dimension_kind(name: str) -> str:
+    """The kind of target a dimension row is held to, from its name (``door-1.width`` is an opening
+    width, ``room-1.length`` a length)."""
+    space, _, measure = name.rpartition(".")
+    return f"opening {measure}" if space.startswith(("door-", "window-")) else measure
+
+
 def true_poses_at(path: TruePath, times: FloatArray) -> FloatArray:
     """The true (x, y, yaw) at ``times``, interpolated; yaw through its unwrapped angle."""
     yaw = np.unwrap(path.yaw)
