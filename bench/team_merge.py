@@ -34,7 +34,8 @@ nearest; a summary over every session follows. Several ``--seeds`` run in turn.
 ``--cache DIR`` keeps each simulated session (DIR/WORLD-rROVERS-sSEED/session) and each rover's SLAM
 result and cloud (map-ROVER.pkl, with the mapping's CPU and wall time in mapping.json) and reuses
 them, so a change of the team code is measured on the same maps; the merge share is then against
-the mapping's CPU of the run that made the cache (delete the .pkl files to map again).
+the mapping's CPU of the run that made the cache. The cached maps are those of the code that made
+them: after a change to slam/ or cloud/ delete the .pkl files so every rover is mapped again.
 """
 
 from __future__ import annotations
