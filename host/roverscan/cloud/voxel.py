@@ -154,18 +154,17 @@ def best_measurements(
     keys_all = cell_keys(p)
     offsets = np.linspace(-reach_sigmas, reach_sigmas, steps)
     classes = np.unique(rank)
-    rays_all = None
+    rays = p - o
+    rays /= np.maximum(np.linalg.norm(rays, axis=1), 1e-9)[:, None]
     if max_ray_angle_deg is not None:
-        rays_all = p - o
-        rays_all /= np.maximum(np.linalg.norm(rays_all, axis=1), 1e-9)[:, None]
         cos_limit = float(np.cos(np.radians(max_ray_angle_deg)))
     for k in classes[1:]:
         better = rank <= max(k - 2, 0)
         better_cells, inverse = np.unique(keys_all[better], return_inverse=True)
-        if rays_all is not None:
+        if max_ray_angle_deg is not None:
             cell_ray: FloatArray = np.column_stack(
                 [
-                    np.bincount(inverse.ravel(), weights=rays_all[better, j], minlength=len(better_cells))
+                    np.bincount(inverse.ravel(), weights=rays[better, j], minlength=len(better_cells))
                     for j in range(3)
                 ]
             ).astype(np.float64)
@@ -173,13 +172,12 @@ def best_measurements(
         members = np.flatnonzero(rank == k)
         for start in range(0, len(members), chunk):
             idx = members[start : start + chunk]
-            ray = p[idx] - o[idx]
-            ray /= np.maximum(np.linalg.norm(ray, axis=1), 1e-9)[:, None]
+            ray = rays[idx]
             along = offsets[:, None, None] * (s[idx, None] * ray)[None]  # (steps, m, 3)
             keys = cell_keys(p[idx][None] + along)
             at = np.minimum(np.searchsorted(better_cells, keys), len(better_cells) - 1)
             hit = better_cells[at] == keys
-            if rays_all is not None:
+            if max_ray_angle_deg is not None:
                 hit &= np.einsum("smj,mj->sm", cell_ray[at], ray) >= cos_limit
             keep[idx] = ~hit.any(axis=0)
     return keep

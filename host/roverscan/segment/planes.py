@@ -752,17 +752,14 @@ def _far_strips(
             if len(on_line) < 3:
                 break
             if view is not None:
-                front = view[pool[on_line], :2] @ normal2 > 0.0
-                side = front if np.count_nonzero(front) * 2 >= len(front) else ~front
-                on_line = on_line[side]
+                on_line = on_line[_seen_from_major_side(view[pool[on_line], :2], normal2)]
             if len(on_line) < 3:
                 break
             normal3, offset, _ = fit_plane(points[pool[on_line]], plumb=True)
             normal2 = normal3[:2]
             on_line = np.flatnonzero(np.abs(xy @ normal2 - offset) < limit)
         if view is not None and len(on_line):
-            front = view[pool[on_line], :2] @ normal2 > 0.0
-            major = front if np.count_nonzero(front) * 2 >= len(front) else ~front
+            major = _seen_from_major_side(view[pool[on_line], :2], normal2)
             one_sided = bool(np.count_nonzero(major) >= params.far_strip_min_side_share * len(on_line))
             on_line = on_line[major]
         else:
@@ -793,6 +790,24 @@ def _far_strips(
             taken[on_line] = True
         pool = pool[~taken]
     return fragments
+
+
+def _seen_from_major_side(view_xy: FloatArray, normal2: FloatArray) -> NDArray[np.bool_]:
+    """Which returns were seen from the side of a line (normal ``normal2``) that most of them were
+    seen from (``view_xy``: their directions towards the lidar; ties go to the front)."""
+    front = view_xy @ normal2 > 0.0
+    return front if np.count_nonzero(front) * 2 >= len(front) else ~front
+
+
+def _hand_over(fragments: list[_Fragment], to: list[_Fragment], n: int) -> None:
+    """The points of the fragments ``to`` leave the members and fits of ``fragments`` (of ``n``
+    points in all)."""
+    moved = np.zeros(n, dtype=bool)
+    for g in to:
+        moved[g.members] = True
+    for f in fragments:
+        f.members = f.members[~moved[f.members]]
+        f.fit = f.fit[~moved[f.fit]]
 
 
 def _merge_coplanar(
@@ -1217,12 +1232,13 @@ def segment_planes(
             [], labels, f"cloud has {len(p)} points, fewer than a plane needs ({min_points})", params
         )
 
-    if source is None:
-        may_hypothesise = np.ones(len(p), dtype=bool)
-    else:
-        if len(source) != len(p):
-            raise RoverscanError(f"segmentation got {len(source)} source labels for {len(p)} points")
-        may_hypothesise = np.asarray(source) != PointSource.HORIZONTAL
+    if source is not None and len(source) != len(p):
+        raise RoverscanError(f"segmentation got {len(source)} source labels for {len(p)} points")
+    # Which points the horizontal lidar measured (none when the sources are not known).
+    horizontal = (
+        np.zeros(len(p), dtype=bool) if source is None else np.asarray(source) == PointSource.HORIZONTAL
+    )
+    may_hypothesise = ~horizontal
     fragments = _merge_coplanar(p, _extract(p, params, progress, may_hypothesise), params)
     if source is not None and range_sigma is not None and params.row_walls:
         # Open to rows: the returns no plane took, and those taken by a plane that is not their
@@ -1232,7 +1248,6 @@ def segment_planes(
         # through a door; and the scanner's own height (a horizontal plane made mostly of
         # horizontal-lidar returns, which all lie in it), which a hypothesis drawn from
         # vertical-lidar returns at that height can grow into.
-        horizontal = np.asarray(source) == PointSource.HORIZONTAL
         taken = np.zeros(len(p), dtype=bool)
         sin_v = np.sin(np.radians(params.vertical_tolerance_deg))
         for f in fragments:
@@ -1261,30 +1276,19 @@ def segment_planes(
             fragments,
             horizontal & ~in_wall & ~body,
         )
-        in_row = np.zeros(len(p), dtype=bool)
-        for row in rows:
-            in_row[row.members] = True
-        for f in fragments:
-            f.members = f.members[~in_row[f.members]]
-            f.fit = f.fit[~in_row[f.fit]]
+        _hand_over(fragments, rows, len(p))
         # A plane left with too few points to fit (all its fit was rows) is dropped.
         fragments = [f for f in fragments if len(f.fit) >= 3] + rows
     if source is not None and range_sigma is not None and params.far_strips:
         # A far face seen by the horizontal lidar alone lies in the scanner-height plane.
-        horizontal = np.asarray(source) == PointSource.HORIZONTAL
         strips: list[_Fragment] = []
         for f in fragments:
             if f.horizontal_row or not _at_scanner_height(f, horizontal, params):
                 continue
             far = f.members[horizontal[f.members] & (range_sigma[f.members] >= params.far_face_sigma_m)]
             found = _far_strips(p, far, range_sigma, view, params, np.random.default_rng(params.seed + 2))
-            if found:
-                in_strip = np.zeros(len(p), dtype=bool)
-                for g in found:
-                    in_strip[g.members] = True
-                f.members = f.members[~in_strip[f.members]]
-                f.fit = f.fit[~in_strip[f.fit]]
-                strips += found
+            _hand_over([f], found, len(p))
+            strips += found
         fragments = [f for f in fragments if len(f.fit) >= 3] + strips
     for f in fragments:
         f.normal = _orient(f.normal)
