@@ -201,3 +201,51 @@ def test_all_levels_fans_at_once_equal_each_level_alone() -> None:
         np.testing.assert_array_equal(a.log_odds, b.log_odds)
         np.testing.assert_array_equal(a.probability, b.probability)
         assert (a.log_odds > 2.0).sum() > 20
+
+
+def test_compiled_fan_endpoints_and_probabilities_equal_the_numpy_ones(
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    """kernels.fan_endpoints moves the returns as se2.transform_points does and boxes them with the
+    sensor as kernels.box_around; a refreshed grid's probabilities (compiled gather, numpy's
+    exponential) are the numpy formulation's bit for bit; a grid grown while still empty is the
+    grid grown by copying its unknown cells."""
+    rng = np.random.default_rng(8)
+    points = rng.uniform(-20.0, 20.0, (181, 2))
+    for pose in (np.array([0.3, -1.2, 0.7]), np.array([-15.0, 4.0, -2.9]), np.array([0.0, 0.0, np.pi])):
+        sensor = np.array([pose[0] + 0.1, pose[1] - 0.05])
+        moved, lower, upper = kernels.fan_endpoints(
+            pose[0], pose[1], float(np.cos(pose[2])), float(np.sin(pose[2])), points, sensor[0], sensor[1]
+        )
+        np.testing.assert_array_equal(moved, transform_points(pose, points))
+        expected_lower, expected_upper = kernels.box_around(transform_points(pose, points), sensor)
+        np.testing.assert_array_equal(lower, expected_lower)
+        np.testing.assert_array_equal(upper, expected_upper)
+
+    config = SlamConfig()
+    scan = synthetic_scan(
+        room_segments(), static_pose(np.zeros(3)), 0.0, noise=0.003, rng=np.random.default_rng(9)
+    )
+    returns = scan_to_base(scan, np.zeros(3), 0.15, 12.0)
+    levels = new_map_levels(config, (0.0, 0.0))
+    for grid in levels:
+        grid.defer_probability()
+    for pose in (np.array([0.1, 0.0, 0.2]), np.array([1.2, 0.4, -0.5]), np.array([-0.4, 0.9, 2.0])):
+        update_map(levels, pose, returns.points, returns.beam_order, returns.sample_count, np.zeros(3))
+    grid = levels[0]
+    grid.refresh_probability()
+    compiled = grid.probability.copy()
+    monkeypatch.setattr(kernels, "AVAILABLE", False)
+    grid.refresh_probability()
+    monkeypatch.setattr(kernels, "AVAILABLE", True)
+    np.testing.assert_array_equal(compiled, grid.probability)
+    assert (compiled < 0.45).sum() > 200 and (compiled > 0.8).sum() > 20 and (compiled == 0.5).sum() > 200
+
+    box = (np.array([-31.0, -7.5]), np.array([12.0, 26.0]))
+    copied = new_map_levels(config, (1.0, -2.0))[0]
+    fresh = new_map_levels(config, (1.0, -2.0))[0]
+    copied.ensure_contains(*box, margin_m=0.2)
+    fresh.ensure_contains(*box, margin_m=0.2, empty=True)
+    np.testing.assert_array_equal(copied.origin, fresh.origin)
+    np.testing.assert_array_equal(copied.log_odds, fresh.log_odds)
+    np.testing.assert_array_equal(copied.probability, fresh.probability)

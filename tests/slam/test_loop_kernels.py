@@ -101,3 +101,35 @@ def test_compiled_rotation_peaks_equal_one_rotation_at_a_time() -> None:
                 assert top == ref_top and elsewhere == ref_elsewhere
                 np.testing.assert_array_equal(pose, ref_pose)
     assert max(p[0] for p in loops._compiled_peaks(scan, guess, 0.035, 7, field, origin_xy, 0.1, 20, 3)) > 0.5
+
+
+def test_compiled_nearest_neighbours_equal_the_k_d_tree_ones() -> None:
+    """loop_kernels.nearest_k (the normals a keyframe's scan left undefined) finds the same k
+    nearest points, nearest first, as scipy's k-d tree: clustered and sparse points, queries far
+    from the rest, fewer points than cells, k equal to the number of points."""
+    from scipy.spatial import cKDTree
+
+    rng = np.random.default_rng(11)
+    for trial in range(60):
+        count = int(rng.integers(6, 1500))
+        points = rng.normal(0.0, rng.uniform(0.3, 15.0), (count, 2))
+        points[: count // 3] *= 0.05  # a dense cluster among sparse returns
+        at = rng.choice(count, size=min(count, int(rng.integers(1, 250))), replace=False).astype(np.intp)
+        k = 6 if trial % 10 else count if count <= 8 else 6
+        _, expected = cKDTree(points).query(points[at], k=k)
+        found = loop_kernels.nearest_k(points, at, k, 0.5)
+        np.testing.assert_array_equal(found, np.asarray(expected).reshape(len(at), k))
+
+
+def test_submap_normals_of_undefined_returns_equal_the_k_d_tree_ones(monkeypatch: pytest.MonkeyPatch) -> None:
+    """A submap's returns without a scan normal take theirs from their 6 nearest submap points:
+    the same normals through the compiled search as through a k-d tree."""
+    rng = np.random.default_rng(12)
+    points = rng.uniform(-10.0, 10.0, (900, 2))
+    given = np.tile([0.0, 1.0], (900, 1))
+    given[rng.choice(900, 200, replace=False)] = np.nan
+    compiled = loops.Submap(points, loops.LoopSearchSettings(), given).normals
+    monkeypatch.setattr(loop_kernels, "AVAILABLE", False)
+    reference = loops.Submap(points, loops.LoopSearchSettings(), given).normals
+    np.testing.assert_array_equal(compiled, reference)
+    assert np.isfinite(compiled).all()

@@ -116,8 +116,12 @@ class LogOddsGrid:
         self.log_odds_limit = float(log_odds_limit)
 
     # --- geometry ---
-    def ensure_contains(self, lower: FloatArray, upper: FloatArray, margin_m: float) -> None:
-        """Grow the grid (keeping its cells aligned) so the box [lower, upper] plus a margin fits."""
+    def ensure_contains(
+        self, lower: FloatArray, upper: FloatArray, margin_m: float, empty: bool = False
+    ) -> None:
+        """Grow the grid (keeping its cells aligned) so the box [lower, upper] plus a margin fits.
+        ``empty``: the grid was never updated (every cell unknown), so the grown grid is made
+        unknown throughout instead of copying the old cells into it (the same grid)."""
         res = self.resolution
         rows, cols = self.log_odds.shape
         # The common case, the box already inside, in scalar arithmetic (the array expressions
@@ -140,10 +144,12 @@ class LogOddsGrid:
         pad_lo = np.where(grow_lo > 0, np.maximum(grow_lo, np.array([cols, rows]) // 4), 0)
         pad_hi = np.where(grow_hi > 0, np.maximum(grow_hi, np.array([cols, rows]) // 4), 0)
         grown = np.zeros((rows + pad_lo[1] + pad_hi[1], cols + pad_lo[0] + pad_hi[0]), dtype=np.float32)
-        grown[pad_lo[1] : pad_lo[1] + rows, pad_lo[0] : pad_lo[0] + cols] = self.log_odds
+        if not empty:
+            grown[pad_lo[1] : pad_lo[1] + rows, pad_lo[0] : pad_lo[0] + cols] = self.log_odds
         self.log_odds = grown
         grown_probability = np.full_like(grown, 0.5)
-        grown_probability[pad_lo[1] : pad_lo[1] + rows, pad_lo[0] : pad_lo[0] + cols] = self.probability
+        if not empty:
+            grown_probability[pad_lo[1] : pad_lo[1] + rows, pad_lo[0] : pad_lo[0] + cols] = self.probability
         self.probability = grown_probability
         self.origin = self.origin - pad_lo * res
 
@@ -221,6 +227,18 @@ class LogOddsGrid:
         # In double precision, as the compiled update computes a hit cell's probability, into the
         # grid's own array a block of rows at a time (whole-grid temporaries were ~20 MB each on
         # the SICK logs' maps).
+        if kernels.AVAILABLE:
+            # numpy's exponential of the observed cells only, gathered and placed back in compiled
+            # passes: the never-observed ones (~85 % of an ACES rebuild's grid) are 0.5, which is
+            # what 1 / (1 + e^−0) gives (the same numbers as below).
+            block = kernels.observed_log_odds(self.log_odds)
+            np.exp(block, out=block)
+            block += 1.0
+            np.reciprocal(block, out=block)
+            kernels.place_probabilities(self.log_odds, self.probability, block)
+            self._probability_deferred = False
+            self._probability_exact = True
+            return
         rows = self.log_odds.shape[0]
         for first in range(0, rows, _PROBABILITY_ROWS):
             block = self.log_odds[first : first + _PROBABILITY_ROWS].astype(np.float64)

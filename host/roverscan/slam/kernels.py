@@ -225,6 +225,43 @@ def _update_cells(
                     probability_row[col0 + j] = p / (p + (1.0 - p) * shrink)
 
 
+def _observed_log_odds(log_odds: NDArray[np.float32]) -> FloatArray:
+    """The negated log-odds −l of every observed cell (l ≠ 0), in row-major order, in double
+    precision: what grid.refresh_probability takes numpy's exponential of (a grid is mostly
+    never-observed cells, whose probability is 0.5 without one)."""
+    rows, cols = log_odds.shape
+    count = 0
+    for r in range(rows):
+        for c in range(cols):
+            if log_odds[r, c] != 0.0:
+                count += 1
+    values = np.empty(count)
+    k = 0
+    for r in range(rows):
+        for c in range(cols):
+            value = log_odds[r, c]
+            if value != 0.0:
+                values[k] = -float(value)
+                k += 1
+    return values
+
+
+def _place_probabilities(
+    log_odds: NDArray[np.float32], probability: NDArray[np.float32], observed: FloatArray
+) -> None:
+    """probability = 0.5 where log_odds is 0, else the next of ``observed`` (in row-major order,
+    as _observed_log_odds gave them, turned into probabilities)."""
+    rows, cols = log_odds.shape
+    k = 0
+    for r in range(rows):
+        for c in range(cols):
+            if log_odds[r, c] != 0.0:
+                probability[r, c] = observed[k]
+                k += 1
+            else:
+                probability[r, c] = 0.5
+
+
 def _max_pool(fine: NDArray[np.float32], coarse: NDArray[np.float32], outside: float) -> None:
     """grid._max_pool in one compiled loop: each coarse cell the largest of its 2 × 2 fine cells
     (``outside`` for those past an odd edge)."""
@@ -318,6 +355,34 @@ def _box_around(points: FloatArray, centre: FloatArray) -> tuple[FloatArray, Flo
             lower[a] = min(lower[a], points[i, a])
             upper[a] = max(upper[a], points[i, a])
     return lower, upper
+
+
+def _fan_endpoints(
+    x: float, y: float, cos: float, sin: float, points: FloatArray, sensor_x: float, sensor_y: float
+) -> tuple[FloatArray, FloatArray, FloatArray]:
+    """A map update's returns and box in one compiled pass: se2.transform_points(pose, points) for
+    one pose (its cosine and sine given, as numpy computes them; the same arithmetic in the same
+    order) and _box_around of them and the sensor. Returns (endpoints, lower, upper)."""
+    count = points.shape[0]
+    moved = np.empty((count, 2))
+    lower = np.empty(2)
+    upper = np.empty(2)
+    lower[0] = sensor_x
+    lower[1] = sensor_y
+    upper[0] = sensor_x
+    upper[1] = sensor_y
+    for i in range(count):
+        px = points[i, 0]
+        py = points[i, 1]
+        mx = x + cos * px - sin * py
+        my = y + sin * px + cos * py
+        moved[i, 0] = mx
+        moved[i, 1] = my
+        lower[0] = min(lower[0], mx)
+        lower[1] = min(lower[1], my)
+        upper[0] = max(upper[0], mx)
+        upper[1] = max(upper[1], my)
+    return moved, lower, upper
 
 
 def _deskew_by_velocity(points: FloatArray, twist: FloatArray, time_offsets: FloatArray) -> FloatArray:
@@ -978,12 +1043,15 @@ if AVAILABLE:
     _gauss_newton_level = njit(cache=True, nogil=True)(_gauss_newton_level)
     _update_cells = njit(cache=True, nogil=True)(_update_cells)
     _max_pool = njit(cache=True, nogil=True)(_max_pool)
+    _observed_log_odds = njit(cache=True, nogil=True)(_observed_log_odds)
+    _place_probabilities = njit(cache=True, nogil=True)(_place_probabilities)
     _beam_geometry = njit(cache=True, nogil=True)(_beam_geometry)
     _fan_outline = njit(cache=True, nogil=True)(_fan_outline)
     _scan_to_base = njit(cache=True, nogil=True)(_scan_to_base)
     _facing_returns = njit(cache=True, nogil=True)(_facing_returns)
     _deskew_by_velocity = njit(cache=True, nogil=True)(_deskew_by_velocity)
     _box_around = njit(cache=True, nogil=True)(_box_around)
+    _fan_endpoints = njit(cache=True, nogil=True)(_fan_endpoints)
     _fan_cells = njit(cache=True, nogil=True)(_fan_cells)
     _fan_polygons = njit(cache=True, nogil=True)(_fan_polygons)
     _nearest_in_cells = njit(cache=True, nogil=True)(_nearest_in_cells)
@@ -997,11 +1065,14 @@ if AVAILABLE:
 hessian_kernel = _hessian
 update_cells = _update_cells
 max_pool = _max_pool
+observed_log_odds = _observed_log_odds
+place_probabilities = _place_probabilities
 fan_outline = _fan_outline
 scan_to_base = _scan_to_base
 facing_returns = _facing_returns
 deskew_by_velocity = _deskew_by_velocity
 box_around = _box_around
+fan_endpoints = _fan_endpoints
 fan_cells = _fan_cells
 fan_polygons = _fan_polygons
 gauss_newton_level = _gauss_newton_level

@@ -140,13 +140,103 @@ def _gaussian_field(
     return field
 
 
+def _nearest_k(points: FloatArray, queries: NDArray[np.intp], k: int, cell_size: float) -> NDArray[np.int64]:
+    """The ``k`` nearest of ``points`` (N, 2; k ≤ N) to each point ``queries`` names, nearest first
+    (equal squared distances by index), as scipy's cKDTree.query(points[queries], k) finds them:
+    the points bucketed in square cells of ``cell_size``, each query searching rings of cells
+    outwards until no cell farther out can hold a nearer point than its k-th."""
+    count = points.shape[0]
+    x0 = points[0, 0]
+    y0 = points[0, 1]
+    x1 = x0
+    y1 = y0
+    for i in range(count):
+        x0 = min(x0, points[i, 0])
+        y0 = min(y0, points[i, 1])
+        x1 = max(x1, points[i, 0])
+        y1 = max(y1, points[i, 1])
+    cols = int((x1 - x0) / cell_size) + 1
+    rows = int((y1 - y0) / cell_size) + 1
+    cell_of = np.empty(count, dtype=np.int64)
+    starts = np.zeros(rows * cols + 1, dtype=np.int64)
+    for i in range(count):
+        c = min(int((points[i, 0] - x0) / cell_size), cols - 1)
+        r = min(int((points[i, 1] - y0) / cell_size), rows - 1)
+        cell_of[i] = r * cols + c
+        starts[cell_of[i] + 1] += 1
+    for j in range(rows * cols):
+        starts[j + 1] += starts[j]
+    members = np.empty(count, dtype=np.int64)
+    filled = starts[:-1].copy()
+    for i in range(count):  # in index order within every cell
+        members[filled[cell_of[i]]] = i
+        filled[cell_of[i]] += 1
+    result = np.empty((queries.shape[0], k), dtype=np.int64)
+    best_d = np.empty(k)
+    best_i = np.empty(k, dtype=np.int64)
+    for q in range(queries.shape[0]):
+        qx = points[queries[q], 0]
+        qy = points[queries[q], 1]
+        qc = min(int((qx - x0) / cell_size), cols - 1)
+        qr = min(int((qy - y0) / cell_size), rows - 1)
+        found = 0
+        ring = 0
+        while True:
+            for r in range(qr - ring, qr + ring + 1):
+                if r < 0 or r >= rows:
+                    continue
+                edge_row = r == qr - ring or r == qr + ring
+                step = 1 if edge_row else 2 * ring
+                c = qc - ring
+                while c <= qc + ring:
+                    if 0 <= c < cols:
+                        cell = r * cols + c
+                        for m in range(starts[cell], starts[cell + 1]):
+                            i = members[m]
+                            dx = points[i, 0] - qx
+                            dy = points[i, 1] - qy
+                            d = dx * dx + dy * dy
+                            if found < k:
+                                j = found
+                                found += 1
+                            elif d < best_d[k - 1] or (d == best_d[k - 1] and i < best_i[k - 1]):
+                                j = k - 1
+                            else:
+                                continue
+                            while j > 0 and (best_d[j - 1] > d or (best_d[j - 1] == d and best_i[j - 1] > i)):
+                                best_d[j] = best_d[j - 1]
+                                best_i[j] = best_i[j - 1]
+                                j -= 1
+                            best_d[j] = d
+                            best_i[j] = i
+                    if step == 0:
+                        break
+                    c += step
+            # Every point outside the rings searched lies beyond the nearest edge of their block.
+            reach = min(
+                qx - (x0 + (qc - ring) * cell_size),
+                x0 + (qc + ring + 1) * cell_size - qx,
+                qy - (y0 + (qr - ring) * cell_size),
+                y0 + (qr + ring + 1) * cell_size - qy,
+            )
+            covers = qc - ring <= 0 and qr - ring <= 0 and qc + ring >= cols - 1 and qr + ring >= rows - 1
+            if covers or (found == k and reach > 0.0 and best_d[k - 1] < reach * reach):
+                break
+            ring += 1
+        for j in range(k):
+            result[q, j] = best_i[j]
+    return result
+
+
 if AVAILABLE:
     from numba import njit
 
     _scan_normals = njit(cache=True, nogil=True)(_scan_normals)
     _unclosed_path = njit(cache=True, nogil=True)(_unclosed_path)
     _gaussian_field = njit(cache=True, nogil=True)(_gaussian_field)
+    _nearest_k = njit(cache=True, nogil=True)(_nearest_k)
 
 scan_normals = _scan_normals
 unclosed_path = _unclosed_path
 gaussian_field = _gaussian_field
+nearest_k = _nearest_k

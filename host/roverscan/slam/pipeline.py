@@ -616,13 +616,24 @@ def update_map(
     mount: FloatArray,
 ) -> None:
     """Enter one scan (base_link returns) seen from ``pose`` into every map level."""
-    endpoints = transform_points(pose, points)
     sensor_xy = sensor_position(pose, mount)
-    if kernels.AVAILABLE and len(endpoints):
-        # The box once for all levels, every level's polygon and cells in one call (update_fans).
-        lower, upper = kernels.box_around(endpoints, sensor_xy)
+    if kernels.AVAILABLE and len(points):
+        # The returns moved and their box in one compiled pass (transform_points' arithmetic, the
+        # pose's cosine and sine as numpy gives them), every level's polygon and cells in one call
+        # (update_fans).
+        yaw = np.asarray(pose, dtype=np.float64)[..., 2]
+        endpoints, lower, upper = kernels.fan_endpoints(
+            float(pose[0]),
+            float(pose[1]),
+            float(np.cos(yaw)),
+            float(np.sin(yaw)),
+            np.ascontiguousarray(points, dtype=np.float64),
+            float(sensor_xy[0]),
+            float(sensor_xy[1]),
+        )
         LogOddsGrid.update_fans(levels, sensor_xy, endpoints, beam_order, sample_count, lower, upper)
         return
+    endpoints = transform_points(pose, points)
     for grid in levels:
         outline = fan_outline(sensor_xy, endpoints, beam_order, sample_count, grid.resolution)
         grid.update(sensor_xy, endpoints, outline)
@@ -646,7 +657,7 @@ def rebuilt_map(
     # each keyframe's own box of returns (KeyframeGraph.map_box), so no return is moved twice.
     lower, upper = keyframes.map_box(drawn)
     grid = finest[0]
-    grid.ensure_contains(lower, upper, margin_m=4 * grid.resolution)
+    grid.ensure_contains(lower, upper, margin_m=4 * grid.resolution, empty=True)
     grid.defer_probability()  # computed once at the end
     for k in drawn:
         beam_order, sample_count = beams[k]

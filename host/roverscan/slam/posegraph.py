@@ -109,7 +109,14 @@ class PoseGraph:
         if omega.shape != (3, 3) or not np.all(np.isfinite(omega)):
             raise RoverscanError(f"pose graph edge ({i}, {j}) needs a finite 3×3 information matrix")
         omega = 0.5 * (omega + omega.T)
-        if np.linalg.eigvalsh(omega)[0] < -1e-9 * max(1.0, float(np.abs(omega).max())):
+        # A diagonal information (every motion edge) has its diagonal as eigenvalues: no LAPACK
+        # call (~10 µs per edge) for those.
+        entries = omega.tolist()
+        if entries[0][1] == 0.0 and entries[0][2] == 0.0 and entries[1][2] == 0.0:
+            smallest = min(entries[0][0], entries[1][1], entries[2][2])
+        else:
+            smallest = float(np.linalg.eigvalsh(omega)[0])
+        if smallest < -1e-9 * max(1.0, float(np.abs(omega).max())):
             raise RoverscanError(f"pose graph edge ({i}, {j}) has an information matrix that is not PSD")
         if self._edge_total == len(self._store_i):
             self._store_i = np.concatenate([self._store_i, np.zeros_like(self._store_i)])
