@@ -249,3 +249,50 @@ def test_compiled_fan_endpoints_and_probabilities_equal_the_numpy_ones(
     np.testing.assert_array_equal(copied.origin, fresh.origin)
     np.testing.assert_array_equal(copied.log_odds, fresh.log_odds)
     np.testing.assert_array_equal(copied.probability, fresh.probability)
+
+
+def test_fans_drawn_in_one_batch_equal_fan_by_fan() -> None:
+    """LogOddsGrid.draw_fans (the returns, windows, polygons and cells of all fans in one compiled
+    call, as a rebuilt map draws its keyframes) writes the same log-odds and probabilities as
+    update_map fan by fan, also where a fan does not fit in the grid and it grows mid-batch, and
+    with an empty fan among them."""
+    config = SlamConfig()
+    mount = np.array([0.12, -0.03, 0.05])
+    rng = np.random.default_rng(10)
+    fans = []
+    for k in range(7):
+        pose = np.array([1.5 * k - 3.0, 0.4 * k, 0.35 * k])
+        if k == 4:
+            pose = np.array([35.0, -20.0, 1.0])  # beyond the 20 m grid: grown mid-batch
+        scan = synthetic_scan(room_segments(), static_pose(pose % 1.0), 0.0, noise=0.003, rng=rng)
+        returns = scan_to_base(scan, np.zeros(3), 0.15, 12.0)
+        points, order = returns.points, returns.beam_order
+        if k == 2:
+            points, order = points[:0], order[:0]
+        fans.append((pose, points, order, returns.sample_count))
+    for deferred in (False, True):
+        batched = new_map_levels(config, (0.0, 0.0))
+        alone = new_map_levels(config, (0.0, 0.0))
+        for grid in (*batched, *alone):
+            if deferred:
+                grid.defer_probability()
+        for pose, points, order, count in fans:
+            if len(points):
+                update_map(alone, pose, points, order, count, mount)
+        starts = np.zeros(len(fans) + 1, dtype=np.int64)
+        starts[1:] = np.cumsum([len(f[1]) for f in fans])
+        LogOddsGrid.draw_fans(
+            batched,
+            np.array([f[0] for f in fans]),
+            np.array([sensor_position(f[0], mount) for f in fans]),
+            np.concatenate([f[1] for f in fans]),
+            starts,
+            np.concatenate([f[2] for f in fans]).astype(np.intp),
+            np.array([f[3] for f in fans], dtype=np.int64),
+        )
+        for a, b in zip(batched, alone, strict=True):
+            np.testing.assert_array_equal(a.origin, b.origin)
+            np.testing.assert_array_equal(a.log_odds, b.log_odds)
+            np.testing.assert_array_equal(a.probability, b.probability)
+        assert batched[0].log_odds.shape[1] > 400  # the grid grew for the far fan
+        assert (batched[0].log_odds > 2.0).sum() > 100

@@ -324,6 +324,79 @@ class LogOddsGrid:
         for k, (grid, (c_lo, r_lo, c_hi, r_hi)) in enumerate(zip(levels, windows, strict=True)):
             grid._apply_fan(kernels.fan_mask(r_hi - r_lo, c_hi - c_lo), polygons[k], cells[k], r_lo, c_lo)
 
+    @staticmethod
+    def draw_fans(
+        levels: list[LogOddsGrid],
+        poses: FloatArray,
+        sensors: FloatArray,
+        points: FloatArray,
+        starts: NDArray[np.int64],
+        beam_orders: NDArray[np.intp],
+        sample_counts: NDArray[np.int64],
+    ) -> None:
+        """:meth:`update_fans` of every level for fan after fan (compiled path only): fan f's
+        base_link returns points[starts[f] : starts[f + 1]] (beam_orders likewise, sample_counts[f]
+        samples in its scan) seen from poses[f] with its sensor at sensors[f] — the same maps as
+        fan by fan, with the returns, windows, polygons and cells of all the fans made in one
+        compiled call (``kernels.fan_batch``) and only the fill and the cell update per fan and
+        level (a rebuilt ACES map draws ~155 fans: ~70 µs of Python each before)."""
+        fans = len(poses)
+        yaw = np.ascontiguousarray(poses[:, 2], dtype=np.float64)
+        xs = np.ascontiguousarray(poses[:, 0], dtype=np.float64)
+        ys = np.ascontiguousarray(poses[:, 1], dtype=np.float64)
+        cosines, sines = np.cos(yaw), np.sin(yaw)
+        first = 0
+        while first < fans:
+            endpoints, boxes, windows, done, polygons, polygon_starts, cells = kernels.fan_batch(
+                first,
+                xs,
+                ys,
+                cosines,
+                sines,
+                sensors,
+                points,
+                starts,
+                beam_orders,
+                sample_counts,
+                np.array([grid.resolution for grid in levels]),
+                np.array([grid.origin for grid in levels], dtype=np.float64),
+                np.array([grid.log_odds.shape for grid in levels], dtype=np.int64),
+                _POLY_SHIFT,
+            )
+            window_list = windows.tolist()
+            start_list = starts.tolist()
+            polygon_list = polygon_starts.tolist()
+            for f in range(first, int(done)):
+                a, b = start_list[f], start_list[f + 1]
+                if a == b:
+                    continue
+                p0, p1 = polygon_list[f], polygon_list[f + 1]
+                for k, grid in enumerate(levels):
+                    c_lo, r_lo, c_hi, r_hi = window_list[f][k]
+                    grid._probability_exact = False
+                    grid._apply_fan(
+                        kernels.fan_mask(r_hi - r_lo, c_hi - c_lo),
+                        polygons[k, p0:p1],
+                        cells[k, a:b],
+                        r_lo,
+                        c_lo,
+                    )
+            if done >= fans:
+                return
+            # Fan ``done`` needs a grid grown first: drawn alone, the rest batched again from there.
+            f = int(done)
+            a, b = start_list[f], start_list[f + 1]
+            LogOddsGrid.update_fans(
+                levels,
+                sensors[f],
+                endpoints[a:b],
+                beam_orders[a:b],
+                int(sample_counts[f]),
+                boxes[f, :2].copy(),
+                boxes[f, 2:].copy(),
+            )
+            first = f + 1
+
     def update(self, sensor_xy: FloatArray, endpoints: FloatArray, free_endpoints: FloatArray) -> None:
         """Hector's map update: cells the beams crossed become freer, the end cells more occupied.
 

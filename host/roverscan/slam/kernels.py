@@ -346,6 +346,106 @@ def _fan_polygons(
     return polygons, cells
 
 
+def _fan_batch(
+    first: int,
+    xs: FloatArray,
+    ys: FloatArray,
+    cosines: FloatArray,
+    sines: FloatArray,
+    sensors: FloatArray,
+    points: FloatArray,
+    starts: NDArray[np.int64],
+    beam_orders: NDArray[np.intp],
+    sample_counts: NDArray[np.int64],
+    resolutions: FloatArray,
+    origins: FloatArray,
+    shapes: NDArray[np.int64],
+    shift: int,
+) -> tuple[
+    FloatArray,
+    FloatArray,
+    NDArray[np.int64],
+    int,
+    NDArray[np.int32],
+    NDArray[np.int64],
+    NDArray[np.intp],
+]:
+    """Everything of the map updates of fans ``first`` … F − 1 but the fill, in one compiled call:
+    fan f has the base_link returns points[starts[f] : starts[f + 1]] (beam_orders likewise, its
+    scan's sample_counts[f]) seen from pose (xs, ys, yaw with cosines, sines as numpy computes
+    them) and its sensor at sensors[f]. Per fan: its returns moved and boxed with the sensor
+    (:func:`_fan_endpoints`), then per map level (its resolution, origin and shape, rows × columns)
+    the update's window (grid.LogOddsGrid._update_window) and :func:`_fan_polygons`' polygon and
+    return cells — the same numbers, fan by fan. The fans are taken in order up to the first whose
+    box plus the grids' 4-cell margin does not fit in every level (the grid must grow first,
+    ``LogOddsGrid.ensure_contains``); returns (endpoints (P, 2) of all the fans, boxes (F, 4:
+    lower x, y, upper x, y), windows (F, L, 4: first column, first row, end column, end row),
+    the number of fans done, polygons (L, Σ (sample count + 1), 1, 2) and where each fan's start
+    (F + 1), the returns' cells (L, P, 2))."""
+    fans = xs.shape[0]
+    levels = resolutions.shape[0]
+    total = points.shape[0]
+    endpoints = np.empty((total, 2))
+    boxes = np.empty((fans, 4))
+    windows = np.zeros((fans, levels, 4), dtype=np.int64)
+    polygon_starts = np.zeros(fans + 1, dtype=np.int64)
+    for f in range(fans):
+        polygon_starts[f + 1] = polygon_starts[f] + (sample_counts[f] + 1 if f >= first else 0)
+    polygons = np.empty((levels, polygon_starts[fans], 1, 2), dtype=np.int32)
+    cells = np.empty((levels, total, 2), dtype=np.intp)
+    corners = np.empty((levels, 2), dtype=np.int64)
+    done = first
+    for f in range(first, fans):
+        a = starts[f]
+        b = starts[f + 1]
+        moved, lower, upper = _fan_endpoints(
+            xs[f], ys[f], cosines[f], sines[f], points[a:b], sensors[f, 0], sensors[f, 1]
+        )
+        endpoints[a:b] = moved
+        boxes[f, 0] = lower[0]
+        boxes[f, 1] = lower[1]
+        boxes[f, 2] = upper[0]
+        boxes[f, 3] = upper[1]
+        fits = True
+        for level in range(levels):
+            res = resolutions[level]
+            margin = 4 * res
+            origin_x = origins[level, 0]
+            origin_y = origins[level, 1]
+            if not (
+                math.floor((lower[0] - margin - origin_x) / res) >= 0
+                and math.floor((lower[1] - margin - origin_y) / res) >= 0
+                and math.ceil((upper[0] + margin - origin_x) / res) <= shapes[level, 1]
+                and math.ceil((upper[1] + margin - origin_y) / res) <= shapes[level, 0]
+            ):
+                fits = False
+            windows[f, level, 0] = math.floor((lower[0] - origin_x) / res) - 1
+            windows[f, level, 1] = math.floor((lower[1] - origin_y) / res) - 1
+            windows[f, level, 2] = math.ceil((upper[0] - origin_x) / res) + 2
+            windows[f, level, 3] = math.ceil((upper[1] - origin_y) / res) + 2
+            corners[level, 0] = windows[f, level, 0]
+            corners[level, 1] = windows[f, level, 1]
+        if not fits:
+            break
+        done = f + 1
+        if b == a:
+            continue
+        fan_polygons, fan_cells = _fan_polygons(
+            sensors[f, 0],
+            sensors[f, 1],
+            endpoints[a:b],
+            beam_orders[a:b],
+            sample_counts[f],
+            resolutions,
+            origins,
+            corners,
+            shift,
+        )
+        polygons[:, polygon_starts[f] : polygon_starts[f + 1]] = fan_polygons
+        cells[:, a:b] = fan_cells
+    return endpoints, boxes, windows, done, polygons, polygon_starts, cells
+
+
 def _box_around(points: FloatArray, centre: FloatArray) -> tuple[FloatArray, FloatArray]:
     """The smallest box (lower corner, upper corner) holding the points (N, 2) and ``centre``."""
     lower = centre.copy()
@@ -1054,6 +1154,7 @@ if AVAILABLE:
     _fan_endpoints = njit(cache=True, nogil=True)(_fan_endpoints)
     _fan_cells = njit(cache=True, nogil=True)(_fan_cells)
     _fan_polygons = njit(cache=True, nogil=True)(_fan_polygons)
+    _fan_batch = njit(cache=True, nogil=True)(_fan_batch)
     _nearest_in_cells = njit(cache=True, nogil=True)(_nearest_in_cells)
     _point_to_line_normal_equations = njit(cache=True, nogil=True)(_point_to_line_normal_equations)
     _refine_point_to_line = njit(cache=True, nogil=True)(_refine_point_to_line)
@@ -1075,6 +1176,7 @@ box_around = _box_around
 fan_endpoints = _fan_endpoints
 fan_cells = _fan_cells
 fan_polygons = _fan_polygons
+fan_batch = _fan_batch
 gauss_newton_level = _gauss_newton_level
 nearest_in_cells = _nearest_in_cells
 point_to_line_normal_equations = _point_to_line_normal_equations

@@ -659,9 +659,25 @@ def rebuilt_map(
     grid = finest[0]
     grid.ensure_contains(lower, upper, margin_m=4 * grid.resolution, empty=True)
     grid.defer_probability()  # computed once at the end
-    for k in drawn:
-        beam_order, sample_count = beams[k]
-        update_map(finest, poses[k], keyframes.points[k], beam_order, sample_count, mount)
+    if kernels.AVAILABLE and drawn:
+        # Every drawn keyframe's returns, windows, polygons and cells in one compiled call, then
+        # the fill and the cell update fan by fan (draw_fans): the same map as update_map's.
+        kept = [keyframes.points[k] for k in drawn]
+        starts = np.zeros(len(drawn) + 1, dtype=np.int64)
+        starts[1:] = np.cumsum([len(p) for p in kept])
+        LogOddsGrid.draw_fans(
+            finest,
+            poses[np.asarray(drawn, dtype=np.intp)],
+            np.array([sensor_position(poses[k], mount) for k in drawn], dtype=np.float64).reshape(-1, 2),
+            np.ascontiguousarray(np.concatenate(kept), dtype=np.float64),
+            starts,
+            np.concatenate([beams[k][0] for k in drawn]).astype(np.intp),
+            np.array([beams[k][1] for k in drawn], dtype=np.int64),
+        )
+    else:
+        for k in drawn:
+            beam_order, sample_count = beams[k]
+            update_map(finest, poses[k], keyframes.points[k], beam_order, sample_count, mount)
     grid.refresh_probability()
     levels = [grid]
     while len(levels) < config.levels:
