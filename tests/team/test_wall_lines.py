@@ -19,6 +19,8 @@ from roverscan.team.wall_lines import (
     WallLine,
     find_wall_lines,
     join_lines,
+    line_candidates,
+    line_facing,
     line_sightings,
     wall_sighting,
 )
@@ -169,3 +171,28 @@ def test_line_edges_bend_a_drifted_route_back_onto_its_wall() -> None:
     assert before > 0.03
     assert np.abs(in_line[:, 1] + 1.2).max() < 0.003
     assert np.abs(in_line[:, 2]).max() < math.radians(0.05)  # the drift was up to 0.2°
+
+
+def test_a_face_is_sighted_only_from_the_side_it_was_mostly_seen_from() -> None:
+    # A 15 cm wall along y = 0: its room face (y = -0.075) is one line, seen from the room below
+    # it; from the corridor above, a few returns of the corridor face's far noise tail fall within
+    # the band of the room face's line. Those views are no sightings of the room face.
+    room_face = WallLine(np.array([10.0, -0.075, 0.0]), -10.0, 10.0)
+    room = [np.array([x, -1.5, 0.0]) for x in np.arange(2.0, 18.0, 1.0)]
+    corridor = [np.array([x, 1.5, 0.0]) for x in np.arange(2.0, 18.0, 1.0)]
+    rng = np.random.default_rng(3)
+    views = []
+    for node, pose in enumerate(room + corridor):
+        if pose[1] < 0.0:
+            xs = np.linspace(pose[0] - 2.0, pose[0] + 2.0, 60)
+            survey = np.column_stack([xs, -0.075 + rng.normal(0.0, 0.002, len(xs))])
+        else:  # the corridor face's tail, 5-8 cm behind it (y = 0.075)
+            xs = np.linspace(pose[0] - 2.0, pose[0] + 2.0, 12)
+            survey = np.column_stack([xs, -0.03 + rng.normal(0.0, 0.01, len(xs))])
+        views.append(KeyframeView(node, transform_points(inverse(pose), survey), survey, np.zeros(2)))
+    poses = np.array(room + corridor)
+    candidates = line_candidates([room_face], views, poses)
+    assert {c.side for c in candidates} == {-1.0, 1.0}  # both sides have returns on the line
+    assert line_facing(1, candidates).tolist() == [-1.0]
+    sightings = line_sightings([room_face], views, poses, SPEC.range_sigma)
+    assert sightings and all(poses[s.node][1] < 0.0 for s in sightings)

@@ -53,14 +53,17 @@ from roverscan.slam.loops import LoopSearchSettings, Submap, match_loop, submap_
 from roverscan.slam.pipeline import new_map_levels, update_map
 from roverscan.slam.posegraph import PoseGraph
 from roverscan.slam.se2 import compose, interpolate_se2, inverse, relative, transform_points
+from roverscan.team import wall_lines
 from roverscan.team.observations import FloatArray, sightings_array
 from roverscan.team.relative_pose import UWB_SIGMA_M, _with_turn_rate_sigma
 from roverscan.team.wall_lines import (
     KeyframeView,
     WallLine,
+    candidate_sightings,
     find_wall_lines,
     join_lines,
-    line_sightings,
+    line_candidates,
+    line_facing,
     near_points,
 )
 
@@ -788,9 +791,16 @@ def _add_wall_lines(
         return [], []
     line_nodes = [graph.add_node(line.pose) for line in lines]
     seen: list[dict[str, int]] = [{} for _ in lines]  # per line: rover → sightings
+    candidates = {r: line_candidates(lines, rover_views, poses) for r, rover_views in views.items()}
+    # A face is seen from one side: judged over every rover's views of it (``wall_lines``).
+    facing = (
+        line_facing(len(lines), [c for found in candidates.values() for c in found])
+        if wall_lines.ONE_SIDED_FACES
+        else None
+    )
     for rover in placed:
         sigma = rover.config.horizontal_lidar.spec.range_sigma
-        for sighting in line_sightings(lines, views[rover.rover_id], poses, sigma):
+        for sighting in candidate_sightings(lines, candidates[rover.rover_id], poses, sigma, facing):
             node = line_nodes[sighting.line]
             graph.add_edge(node, sighting.node, sighting.z, sighting.information, robust=True)
             kinds.append("wall_line")

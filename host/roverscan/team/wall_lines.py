@@ -37,8 +37,9 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
 import numpy as np
+from numpy.typing import NDArray
 
-from roverscan.slam.se2 import relative
+from roverscan.slam.se2 import relative, transform_points
 from roverscan.team.observations import FloatArray
 
 # Returns farther than this (m) from the rover are left out (1 % range noise beyond 1.5 m).
@@ -76,6 +77,11 @@ SEGMENT_SIGMA_FLOOR_M = 0.005
 SEGMENT_ANGLE_FLOOR_RAD = math.radians(0.25)
 # Information (1/m²) along the line, which the walls do not measure: it only fixes the gauge.
 ALONG_INFORMATION = 1e-4
+# A face is seen from one side: a keyframe on the other side of a line than the one from which
+# most of its returns were seen does not sight it. The room-side face of a corridor wall, 15 cm
+# behind the corridor face, otherwise takes the corridor face's far noise tail (and its doors'
+# jambs) as sightings from the corridor, 10 cm off (academic block seed 1).
+ONE_SIDED_FACES = True
 
 
 @dataclass(frozen=True)
@@ -229,16 +235,24 @@ class KeyframeView:
     mount_xy: FloatArray
 
 
-def line_sightings(
-    lines: Sequence[WallLine],
-    views: Sequence[KeyframeView],
-    poses: FloatArray,
-    range_sigma: Callable[[FloatArray], FloatArray],
-) -> list[LineSighting]:
-    """Every ``SIGHTING_STRIDE``-th keyframe's sighting of every line (module docstring, step 2):
-    ``LineSighting.line`` indexes ``lines``. ``poses`` are the graph's current node poses,
-    ``range_sigma`` the lidar's datasheet σ per range (``LidarSpec.range_sigma``)."""
-    out: list[LineSighting] = []
+@dataclass(frozen=True)
+class Candidate:
+    """A keyframe view's returns on a line (``on``: a mask of its points), before the fit, with the
+    side of the line its lidar stood on (+1 along the line's normal, −1 against it)."""
+
+    view: KeyframeView
+    line: int
+    on: NDArray[np.bool_]
+    side: float
+
+
+def line_candidates(
+    lines: Sequence[WallLine], views: Sequence[KeyframeView], poses: FloatArray
+) -> list[Candidate]:
+    """Every ``SIGHTING_STRIDE``-th keyframe's returns on every line they fall on (module
+    docstring, step 2): at least ``SEGMENT_MIN_POINTS`` within ``SEGMENT_BAND_M`` of it, along its
+    run, spread over ``SEGMENT_MIN_SPAN_M``. ``poses`` are the graph's current node poses."""
+    out: list[Candidate] = []
     if not lines:
         return out
     origins = np.array([line.pose[:2] for line in lines])
@@ -254,19 +268,63 @@ def line_sightings(
         along = np.einsum("plk,lk->pl", offsets, directions)
         across = np.einsum("plk,lk->pl", offsets, normals)
         on = (np.abs(across) < SEGMENT_BAND_M) & (along > start) & (along < end)
+        lidar = transform_points(poses[view.node][None, :], view.mount_xy[None, :])[0]
+        side = np.einsum("lk,lk->l", lidar - origins, normals)
         for index in (int(k) for k in np.flatnonzero(on.sum(axis=0) >= SEGMENT_MIN_POINTS)):
             mine = on[:, index]
-            if np.ptp(along[mine, index]) < SEGMENT_MIN_SPAN_M:
-                continue
-            sighting = wall_sighting(
-                lines[index].pose, poses[view.node], view.points[mine], view.mount_xy, range_sigma
-            )
-            if sighting is not None:
-                z, information = sighting
-                # A sighting stands for the keyframes skipped next to it (their returns are the
-                # same wall seen from a few decimetres away).
-                out.append(LineSighting(index, view.node, z, information * SIGHTING_WEIGHT))
+            if np.ptp(along[mine, index]) >= SEGMENT_MIN_SPAN_M:
+                out.append(Candidate(view, index, mine, 1.0 if side[index] >= 0.0 else -1.0))
     return out
+
+
+def line_facing(line_count: int, candidates: Sequence[Candidate]) -> FloatArray:
+    """Per line, the side (+1 / −1) from which most of its candidates' returns were seen: a face
+    is seen from one side of it (``ONE_SIDED_FACES``)."""
+    from_side = np.zeros((line_count, 2))
+    for c in candidates:
+        from_side[c.line, int(c.side > 0)] += int(c.on.sum())
+    return np.where(from_side[:, 1] >= from_side[:, 0], 1.0, -1.0)
+
+
+def candidate_sightings(
+    lines: Sequence[WallLine],
+    candidates: Sequence[Candidate],
+    poses: FloatArray,
+    range_sigma: Callable[[FloatArray], FloatArray],
+    facing: FloatArray | None = None,
+) -> list[LineSighting]:
+    """The sightings of ``candidates`` (``wall_sighting``), those from the other side of a line
+    than ``facing`` (per line, ``line_facing``) left out. ``range_sigma`` is the lidar's datasheet
+    σ per range (``LidarSpec.range_sigma``)."""
+    out: list[LineSighting] = []
+    for c in candidates:
+        if facing is not None and c.side != facing[c.line]:
+            continue
+        sighting = wall_sighting(
+            lines[c.line].pose, poses[c.view.node], c.view.points[c.on], c.view.mount_xy, range_sigma
+        )
+        if sighting is not None:
+            z, information = sighting
+            # A sighting stands for the keyframes skipped next to it (their returns are the
+            # same wall seen from a few decimetres away).
+            out.append(LineSighting(c.line, c.view.node, z, information * SIGHTING_WEIGHT))
+    return out
+
+
+def line_sightings(
+    lines: Sequence[WallLine],
+    views: Sequence[KeyframeView],
+    poses: FloatArray,
+    range_sigma: Callable[[FloatArray], FloatArray],
+) -> list[LineSighting]:
+    """Every ``SIGHTING_STRIDE``-th keyframe's sighting of every line (module docstring, step 2):
+    ``LineSighting.line`` indexes ``lines``. ``poses`` are the graph's current node poses,
+    ``range_sigma`` the lidar's datasheet σ per range (``LidarSpec.range_sigma``). Each line is
+    taken as facing the side these views saw most of it from (``line_facing``); the joint graph
+    judges that over every rover's views."""
+    candidates = line_candidates(lines, views, poses)
+    facing = line_facing(len(lines), candidates) if ONE_SIDED_FACES else None
+    return candidate_sightings(lines, candidates, poses, range_sigma, facing)
 
 
 def wall_sighting(
