@@ -74,9 +74,10 @@ def test_compiled_likelihood_field_equals_the_distance_transform_one(monkeypatch
 
 
 def test_compiled_rotation_peaks_equal_one_rotation_at_a_time() -> None:
-    """kernels.correlation_peaks (every rotation's scores and peak in one call): the same tops, poses
-    and best scores elsewhere as kernels.cell_correlation and loops._rotation_peak rotation by
-    rotation (cv2.minMaxLoc's first maximum), also on a field where every score ties at 0."""
+    """kernels.correlation_peaks (every rotation's scores and peak in one call) and the best of them
+    with its runner-up (loops._compiled_peaks): the same pose, score and runner-up as
+    kernels.cell_correlation, loops._rotation_peak (cv2.minMaxLoc's first maximum) and
+    loops._best_and_runner_up rotation by rotation, also on a field where every score ties at 0."""
     from roverscan.slam import kernels
 
     rng = np.random.default_rng(3)
@@ -91,16 +92,18 @@ def test_compiled_rotation_peaks_equal_one_rotation_at_a_time() -> None:
     guess = np.array([0.13, -0.21, 0.04])
     for grid in (field, np.zeros_like(field)):
         for half, steps, exclusion in ((6, 2, 3), (20, 7, 3), (0, 0, 1)):
-            compiled = loops._compiled_peaks(scan, guess, 0.035, steps, grid, origin_xy, 0.1, half, exclusion)
-            for k, (top, pose, elsewhere) in zip(range(-steps, steps + 1), compiled, strict=True):
+            pose, score, runner_up = loops._compiled_peaks(
+                scan, guess, 0.035, steps, grid, origin_xy, 0.1, half, exclusion, 0.3
+            )
+            peaks = []
+            for k in range(-steps, steps + 1):
                 yaw = guess[2] + k * 0.035
                 scores = kernels.cell_correlation(scan, 0.13, -0.21, yaw, grid, *origin_xy, 0.1, half)
-                ref_top, ref_pose, ref_elsewhere = loops._rotation_peak(
-                    scores, guess, yaw, 0.1, half, exclusion
-                )
-                assert top == ref_top and elsewhere == ref_elsewhere
-                np.testing.assert_array_equal(pose, ref_pose)
-    assert max(p[0] for p in loops._compiled_peaks(scan, guess, 0.035, 7, field, origin_xy, 0.1, 20, 3)) > 0.5
+                peaks.append(loops._rotation_peak(scores, guess, yaw, 0.1, half, exclusion))
+            ref_pose, ref_score, ref_runner_up = loops._best_and_runner_up(peaks, 0.3)
+            assert score == ref_score and runner_up == ref_runner_up
+            np.testing.assert_array_equal(pose, ref_pose)
+    assert loops._compiled_peaks(scan, guess, 0.035, 7, field, origin_xy, 0.1, 20, 3, 0.3)[1] > 0.5
 
 
 def test_compiled_nearest_neighbours_equal_the_k_d_tree_ones() -> None:
@@ -133,3 +136,41 @@ def test_submap_normals_of_undefined_returns_equal_the_k_d_tree_ones(monkeypatch
     reference = loops.Submap(points, loops.LoopSearchSettings(), given).normals
     np.testing.assert_array_equal(compiled, reference)
     assert np.isfinite(compiled).all()
+
+
+def test_compiled_submap_returns_cell_index_and_peaks_equal_the_numpy_ones(
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    """A submap's returns and normals moved into the centre keyframe's frame, the ICP's cell index
+    of its points, and the best correlative peak with its runner-up: compiled the same numbers as
+    the numpy formulation."""
+    rng = np.random.default_rng(13)
+    poses = np.column_stack([rng.uniform(-5, 5, 7), rng.uniform(-5, 5, 7), rng.uniform(-3, 3, 7)])
+    points = [rng.uniform(-12.0, 12.0, (int(rng.integers(20, 200)), 2)) for _ in range(7)]
+    normals = [loops.scan_normals(p) for p in points]
+    moved, rotated = loops.submap_points_and_normals(points, normals, poses, 3)
+    np.testing.assert_array_equal(moved, loops.submap_points(points, poses, 3))
+    np.testing.assert_array_equal(rotated, loops.submap_normals(normals, poses, 3))
+    compiled_index = loops._cell_index(moved, 0.15)
+    field_points = moved[:400]
+    settings = loops.LoopSearchSettings()
+    submap = loops.Submap(field_points, settings)
+    scan = field_points[::3] + rng.normal(scale=0.01, size=(len(field_points[::3]), 2))
+    guess = np.array([0.08, -0.05, 0.0])
+    compiled_fine = submap.correlative_search(scan, guess, (0.3, 0.1))
+    compiled_coarse = submap.coarse_search(scan, guess, 2.0, 0.2)
+    monkeypatch.setattr(loop_kernels, "AVAILABLE", False)
+    reference_index = loops._cell_index(moved, 0.15)
+    for a, b in zip(compiled_index, reference_index, strict=True):
+        np.testing.assert_array_equal(np.asarray(a), np.asarray(b))
+    from roverscan.slam import kernels
+
+    monkeypatch.setattr(kernels, "AVAILABLE", False)
+    for compiled, reference in (
+        (compiled_fine, submap.correlative_search(scan, guess, (0.3, 0.1))),
+        (compiled_coarse, submap.coarse_search(scan, guess, 2.0, 0.2)),
+    ):
+        np.testing.assert_allclose(compiled[0], reference[0], atol=1e-12)
+        assert compiled[1] == pytest.approx(reference[1], rel=1e-5)
+        assert compiled[2] == pytest.approx(reference[2], rel=1e-5)
+    assert compiled_fine[1] > 0.5

@@ -33,8 +33,7 @@ from roverscan.slam.loops import (
     match_loop,
     match_loop_wide,
     scan_normals,
-    submap_normals,
-    submap_points,
+    submap_points_and_normals,
 )
 from roverscan.slam.posegraph import PoseGraph
 from roverscan.slam.se2 import compose, exp_twist, log_pose, relative, wrap_angle
@@ -390,8 +389,12 @@ class KeyframeGraph:
                     return submap
         member_poses = poses[members]
         at = members.index(centre)
-        points = submap_points([self.points[m] for m in members], member_poses, at)
-        normals = submap_normals([self._keyframe_normals(m) for m in members], member_poses, at)
+        points, normals = submap_points_and_normals(
+            [self.points[m] for m in members],
+            [self._keyframe_normals(m) for m in members],
+            member_poses,
+            at,
+        )
         submap = Submap(points, self.settings, normals)
         self._submaps.pop(centre, None)
         self._submaps[centre] = (frames, submap)

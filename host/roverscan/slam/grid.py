@@ -82,6 +82,27 @@ def _max_pool(fine: NDArray[np.float32], coarse: NDArray[np.float32], outside: f
     coarse[...] = padded.reshape(padded.shape[0] // 2, 2, padded.shape[1] // 2, 2).max(axis=(1, 3))
 
 
+def _grown(
+    cells: NDArray[np.float32] | None, shape: tuple[int, int], at: tuple[int, int], unknown: float
+) -> NDArray[np.float32]:
+    """A grid of ``shape`` holding ``cells`` with its first cell at row, column ``at`` and
+    ``unknown`` everywhere else (everywhere when ``cells`` is None); each cell written once (filled
+    first and then copied over, a grown ACES grid's 2.4 M cells were written twice)."""
+    if cells is None:
+        if unknown == 0.0:
+            return np.zeros(shape, dtype=np.float32)  # pages zeroed as they are first written
+        return np.full(shape, unknown, dtype=np.float32)
+    grown = np.empty(shape, dtype=np.float32)
+    r0, c0 = at
+    r1, c1 = r0 + cells.shape[0], c0 + cells.shape[1]
+    grown[:r0] = unknown
+    grown[r1:] = unknown
+    grown[r0:r1, :c0] = unknown
+    grown[r0:r1, c1:] = unknown
+    grown[r0:r1, c0:c1] = cells
+    return grown
+
+
 def _probability(log_odds: NDArray[np.float32]) -> NDArray[np.float32]:
     """Occupancy probability 1 / (1 + e^−l) of log-odds l."""
     return (1.0 / (1.0 + np.exp(-log_odds))).astype(np.float32)
@@ -143,14 +164,10 @@ class LogOddsGrid:
         # Grow by at least a quarter of the current size, so growth is rare.
         pad_lo = np.where(grow_lo > 0, np.maximum(grow_lo, np.array([cols, rows]) // 4), 0)
         pad_hi = np.where(grow_hi > 0, np.maximum(grow_hi, np.array([cols, rows]) // 4), 0)
-        grown = np.zeros((rows + pad_lo[1] + pad_hi[1], cols + pad_lo[0] + pad_hi[0]), dtype=np.float32)
-        if not empty:
-            grown[pad_lo[1] : pad_lo[1] + rows, pad_lo[0] : pad_lo[0] + cols] = self.log_odds
-        self.log_odds = grown
-        grown_probability = np.full_like(grown, 0.5)
-        if not empty:
-            grown_probability[pad_lo[1] : pad_lo[1] + rows, pad_lo[0] : pad_lo[0] + cols] = self.probability
-        self.probability = grown_probability
+        shape = (rows + int(pad_lo[1]) + int(pad_hi[1]), cols + int(pad_lo[0]) + int(pad_hi[0]))
+        at = (int(pad_lo[1]), int(pad_lo[0]))
+        self.log_odds = _grown(None if empty else self.log_odds, shape, at, 0.0)
+        self.probability = _grown(None if empty else self.probability, shape, at, 0.5)
         self.origin = self.origin - pad_lo * res
 
     @classmethod

@@ -228,6 +228,85 @@ def _nearest_k(points: FloatArray, queries: NDArray[np.intp], k: int, cell_size:
     return result
 
 
+def _submap_returns(
+    points: FloatArray,
+    normals: FloatArray,
+    starts: IntArray,
+    frames: FloatArray,
+    frame_cosines: FloatArray,
+    frame_sines: FloatArray,
+    turn_cosines: FloatArray,
+    turn_sines: FloatArray,
+) -> tuple[FloatArray, FloatArray]:
+    """loops.submap_points and loops.submap_normals in one loop over the members' returns: member
+    m's returns points[starts[m] : starts[m + 1]] moved by frames[m] (its cosine and sine given, as
+    numpy computes them; se2.transform_points' arithmetic), their normals rotated by its turn
+    (likewise)."""
+    count = points.shape[0]
+    moved = np.empty((count, 2))
+    rotated = np.empty((count, 2))
+    for m in range(frames.shape[0]):
+        c = frame_cosines[m]
+        s = frame_sines[m]
+        ct = turn_cosines[m]
+        st = turn_sines[m]
+        for i in range(starts[m], starts[m + 1]):
+            px = points[i, 0]
+            py = points[i, 1]
+            moved[i, 0] = frames[m, 0] + c * px - s * py
+            moved[i, 1] = frames[m, 1] + s * px + c * py
+            nx = normals[i, 0]
+            ny = normals[i, 1]
+            rotated[i, 0] = ct * nx - st * ny
+            rotated[i, 1] = st * nx + ct * ny
+    return moved, rotated
+
+
+def _cell_index(
+    points: FloatArray, origin_x: float, origin_y: float, cell_size: float
+) -> tuple[IntArray, IntArray, IntArray, int, int]:
+    """loops._cell_index's buckets in compiled loops: the points' cells of side ``cell_size`` from
+    the origin (np.floor of the same quotients), their ids row · columns + column, the points in
+    id order (a stable counting sort: equal ids in index order, as a stable argsort gives them),
+    the occupied ids (sorted) with where each one's run starts; with the columns and rows."""
+    count = points.shape[0]
+    cols_of = np.empty(count, dtype=np.int64)
+    rows_of = np.empty(count, dtype=np.int64)
+    columns = 0
+    rows = 0
+    for i in range(count):
+        cols_of[i] = np.int64(np.floor((points[i, 0] - origin_x) / cell_size))
+        rows_of[i] = np.int64(np.floor((points[i, 1] - origin_y) / cell_size))
+        columns = max(columns, cols_of[i])
+        rows = max(rows, rows_of[i])
+    columns += 2
+    rows += 2
+    flat = rows_of * columns + cols_of
+    counts = np.zeros(rows * columns + 1, dtype=np.int64)
+    for i in range(count):
+        counts[flat[i] + 1] += 1
+    occupied = 0
+    for j in range(rows * columns):
+        if counts[j + 1] > 0:
+            occupied += 1
+        counts[j + 1] += counts[j]
+    order = np.empty(count, dtype=np.int64)
+    filled = counts[:-1].copy()
+    for i in range(count):
+        order[filled[flat[i]]] = i
+        filled[flat[i]] += 1
+    ids = np.empty(occupied, dtype=np.int64)
+    starts = np.empty(occupied + 1, dtype=np.int64)
+    k = 0
+    for j in range(rows * columns):
+        if counts[j + 1] > counts[j]:
+            ids[k] = j
+            starts[k] = counts[j]
+            k += 1
+    starts[occupied] = count
+    return ids, starts, order, columns, rows
+
+
 if AVAILABLE:
     from numba import njit
 
@@ -235,8 +314,12 @@ if AVAILABLE:
     _unclosed_path = njit(cache=True, nogil=True)(_unclosed_path)
     _gaussian_field = njit(cache=True, nogil=True)(_gaussian_field)
     _nearest_k = njit(cache=True, nogil=True)(_nearest_k)
+    _submap_returns = njit(cache=True, nogil=True)(_submap_returns)
+    _cell_index = njit(cache=True, nogil=True)(_cell_index)
 
 scan_normals = _scan_normals
 unclosed_path = _unclosed_path
 gaussian_field = _gaussian_field
 nearest_k = _nearest_k
+submap_returns = _submap_returns
+cell_index = _cell_index

@@ -199,18 +199,26 @@ class Submap:
         scan = np.ascontiguousarray(scan, dtype=np.float64)
         if kernels.AVAILABLE and half <= _POINTWISE_MAX_HALF_CELLS:
             # Every rotation's scores and peak in one compiled call (the same numbers).
-            peaks = _compiled_peaks(
-                scan, guess, s.angle_step_rad, steps, self.field, self._field_origin, res, half, exclusion
+            return _compiled_peaks(
+                scan,
+                guess,
+                s.angle_step_rad,
+                steps,
+                self.field,
+                self._field_origin,
+                res,
+                half,
+                exclusion,
+                s.peak_exclusion_m,
             )
-        else:
-            for k in range(-steps, steps + 1):
-                yaw = guess[2] + k * s.angle_step_rad
-                template, col, row = self._point_image(scan, np.array([guess[0], guess[1], yaw]))
-                r0, r1 = row - half, row + template.shape[0] + half
-                c0, c1 = col - half, col + template.shape[1] + half
-                window_field = self._field_window(r0, r1, c0, c1)
-                scores = cv2.matchTemplate(window_field, template, cv2.TM_CCORR) / len(scan)
-                peaks.append(_rotation_peak(scores, guess, yaw, res, half, exclusion))
+        for k in range(-steps, steps + 1):
+            yaw = guess[2] + k * s.angle_step_rad
+            template, col, row = self._point_image(scan, np.array([guess[0], guess[1], yaw]))
+            r0, r1 = row - half, row + template.shape[0] + half
+            c0, c1 = col - half, col + template.shape[1] + half
+            window_field = self._field_window(r0, r1, c0, c1)
+            scores = cv2.matchTemplate(window_field, template, cv2.TM_CCORR) / len(scan)
+            peaks.append(_rotation_peak(scores, guess, yaw, res, half, exclusion))
         if not peaks:
             return guess.copy(), 0.0, 0.0
         return _best_and_runner_up(peaks, s.peak_exclusion_m)
@@ -233,13 +241,14 @@ class Submap:
         scan = np.ascontiguousarray(scan, dtype=np.float64)
         step = self.settings.angle_step_rad
         if kernels.AVAILABLE:
-            peaks = _compiled_peaks(scan, guess, step, steps, field, origin_xy, res, half, exclusion)
-        else:
-            peaks = []
-            for k in range(-steps, steps + 1):
-                yaw = guess[2] + k * step
-                scores = _pointwise_scores(scan, guess, yaw, field, origin_xy, res, half)
-                peaks.append(_rotation_peak(scores, guess, yaw, res, half, exclusion))
+            return _compiled_peaks(
+                scan, guess, step, steps, field, origin_xy, res, half, exclusion, _COARSE_EXCLUSION_M
+            )
+        peaks = []
+        for k in range(-steps, steps + 1):
+            yaw = guess[2] + k * step
+            scores = _pointwise_scores(scan, guess, yaw, field, origin_xy, res, half)
+            peaks.append(_rotation_peak(scores, guess, yaw, res, half, exclusion))
         return _best_and_runner_up(peaks, _COARSE_EXCLUSION_M)
 
     def _point_image(self, scan: FloatArray, pose: FloatArray) -> tuple[NDArray[np.float32], int, int]:
@@ -427,10 +436,12 @@ def _compiled_peaks(
     res: float,
     half: int,
     exclusion: int,
-) -> list[tuple[float, FloatArray, float]]:
-    """:func:`_rotation_peak` of ``kernels.cell_correlation``'s scores at every rotation
-    guess + k·angle_step (k = −steps … steps), all of them in one compiled call
-    (``kernels.correlation_peaks``): the same peaks without a Python round per rotation."""
+    exclusion_m: float,
+) -> tuple[FloatArray, float, float]:
+    """:func:`_best_and_runner_up` of :func:`_rotation_peak` of ``kernels.cell_correlation``'s
+    scores at every rotation guess + k·angle_step (k = −steps … steps), all of them in one
+    compiled call (``kernels.correlation_peaks``): the same best pose, score and runner-up
+    without a Python round per rotation."""
     tops, cols, rows, elsewhere = kernels.correlation_peaks(
         scan,
         float(guess[0]),
@@ -444,17 +455,15 @@ def _compiled_peaks(
         half,
         exclusion,
     )
-    peaks = []
-    for i, k in enumerate(range(-steps, steps + 1)):
-        pose = np.array(
-            [
-                guess[0] + (int(cols[i]) - half) * res,
-                guess[1] + (int(rows[i]) - half) * res,
-                guess[2] + k * angle_step,
-            ]
-        )
-        peaks.append((float(tops[i]), pose, float(elsewhere[i])))
-    return peaks
+    # The rotations' peak poses and the best of them with its runner-up in array arithmetic: the
+    # same numbers as a pose and a distance per rotation in Python (~0.1 ms a search).
+    xs = guess[0] + (cols - half) * res
+    ys = guess[1] + (rows - half) * res
+    yaws = guess[2] + np.arange(-steps, steps + 1) * angle_step
+    best = int(np.argmax(tops))  # the first of equal tops, as max() takes it
+    far = np.hypot(xs - xs[best], ys - ys[best]) > exclusion_m
+    runner_up = max(0.0, float(np.where(far, tops, elsewhere).max()))
+    return np.array([xs[best], ys[best], yaws[best]]), float(tops[best]), runner_up
 
 
 def _best_and_runner_up(
@@ -512,6 +521,30 @@ def _pointwise_scores(
         inside, field[np.clip(r, 0, field.shape[0] - 1), np.clip(c, 0, field.shape[1] - 1)], 0.0
     )
     return (values.sum(axis=0) / len(scan)).astype(np.float32)
+
+
+def submap_points_and_normals(
+    keyframe_points: list[FloatArray], keyframe_normals: list[FloatArray], poses: FloatArray, centre: int
+) -> tuple[FloatArray, FloatArray]:
+    """:func:`submap_points` and :func:`submap_normals` together, in one compiled pass where numba
+    is present (the same numbers: the frames' and turns' cosines and sines from numpy, the same
+    arithmetic per return)."""
+    if not loop_kernels.AVAILABLE:
+        return submap_points(keyframe_points, poses, centre), submap_normals(keyframe_normals, poses, centre)
+    frames = relative(poses[centre], poses)
+    turns = wrap_angle(poses[:, 2] - poses[centre, 2])
+    starts = np.zeros(len(keyframe_points) + 1, dtype=np.int64)
+    starts[1:] = np.cumsum([len(p) for p in keyframe_points])
+    return loop_kernels.submap_returns(
+        np.ascontiguousarray(np.concatenate(keyframe_points), dtype=np.float64),
+        np.ascontiguousarray(np.concatenate(keyframe_normals), dtype=np.float64),
+        starts,
+        np.ascontiguousarray(frames, dtype=np.float64),
+        np.cos(frames[:, 2]),
+        np.sin(frames[:, 2]),
+        np.cos(turns),
+        np.sin(turns),
+    )
 
 
 def submap_points(keyframe_points: list[FloatArray], poses: FloatArray, centre: int) -> FloatArray:
@@ -604,6 +637,21 @@ def _cell_index(points: FloatArray, cell_size: float) -> _CellIndex:
     column, sorted), where each one's run starts, point indices in cell order, the cells' origin
     (x, y), cell size, columns and rows."""
     origin = points.min(axis=0) - cell_size
+    extent = (points.max(axis=0) - origin) / cell_size + 2
+    if loop_kernels.AVAILABLE and float(extent[0]) * float(extent[1]) < 4e6:  # a counting sort's cells
+        ids, run_starts, order, columns, rows = loop_kernels.cell_index(
+            points, float(origin[0]), float(origin[1]), float(cell_size)
+        )
+        return (
+            ids,
+            run_starts,
+            order,
+            float(origin[0]),
+            float(origin[1]),
+            float(cell_size),
+            int(columns),
+            int(rows),
+        )
     cells = np.floor((points - origin) / cell_size).astype(np.int64)
     columns = int(cells[:, 0].max()) + 2
     rows = int(cells[:, 1].max()) + 2
