@@ -296,3 +296,34 @@ def test_fans_drawn_in_one_batch_equal_fan_by_fan() -> None:
             np.testing.assert_array_equal(a.probability, b.probability)
         assert batched[0].log_odds.shape[1] > 400  # the grid grew for the far fan
         assert (batched[0].log_odds > 2.0).sum() > 100
+
+
+def test_all_levels_matched_in_one_call_equal_level_by_level() -> None:
+    """kernels.match_levels (every level's Gauss-Newton iterations and the finest level's Hessian
+    in one call, as match_scan runs them) gives the pose and Hessian of gauss_newton_level level by
+    level and hessian_kernel, bit for bit, with three levels and with the finest alone."""
+    truth = np.array([1.0, 0.5, 0.1])
+    levels = build_map(room_segments(), truth)
+    scan = synthetic_scan(room_segments(), static_pose(truth), 0.0, noise=0.003, rng=np.random.default_rng(4))
+    points = scan_to_base(scan, np.zeros(3), 0.15, 12.0).points
+    start = truth + np.array([0.1, -0.06, 0.04])
+    prior = np.diag([400.0, 400.0, 1000.0])
+    weights = 1.0 / (1.0 + (np.hypot(points[:, 0], points[:, 1]) / 6.0) ** 2)
+    for used in (levels, levels[:1]):
+        fused = match_scan(used, points, start, start, prior, 0.3, 4, 8, 1e-5, 1e-5, 0.3, 0.3, weights)
+        pose = start.copy()
+        for k in range(len(used) - 1, -1, -1):
+            grid = used[k]
+            kernels.gauss_newton_level(
+                grid.probability, float(grid.origin[0]), float(grid.origin[1]), grid.resolution,
+                points, pose, start, prior, 1.0 / (0.3 * 0.3), 8 if k == 0 else 4, 1e-5, 1e-5, 0.3, 0.3, weights,
+            )  # fmt: skip
+        hessian = np.zeros((3, 3))
+        grid = used[0]
+        kernels.hessian_kernel(
+            grid.probability, float(grid.origin[0]), float(grid.origin[1]), grid.resolution,
+            points, float(pose[0]), float(pose[1]), float(pose[2]), weights, hessian, np.zeros(3),
+        )  # fmt: skip
+        np.testing.assert_array_equal(fused.pose, pose)
+        np.testing.assert_array_equal(fused.scan_hessian, hessian)
+        assert np.hypot(*(pose[:2] - truth[:2])) < 0.03

@@ -165,6 +165,67 @@ def _gauss_newton_level(
     return done
 
 
+def _match_levels(
+    finest: NDArray[np.float32],
+    middle: NDArray[np.float32],
+    coarsest: NDArray[np.float32],
+    levels: int,
+    origins: FloatArray,
+    resolutions: FloatArray,
+    points: FloatArray,
+    pose: FloatArray,
+    prior_pose: FloatArray,
+    prior_information: FloatArray,
+    residual_weight: float,
+    iterations_coarse: int,
+    iterations_finest: int,
+    convergence_m: float,
+    convergence_rad: float,
+    max_step_m: float,
+    max_step_rad: float,
+    weights: FloatArray,
+    hessian: FloatArray,
+) -> int:
+    """matcher._match_compiled's levels in one call (up to three: ``finest``, ``middle``,
+    ``coarsest`` the probabilities of levels 0, 1, 2, the unused ones any array): _gauss_newton_level
+    on every level, coarsest first, ``pose`` updated in place, then the finest level's scan
+    Hessian at the solution into ``hessian``; the iterations done."""
+    done = 0
+    for level in range(levels - 1, -1, -1):
+        probability = finest if level == 0 else middle if level == 1 else coarsest
+        done += _gauss_newton_level(
+            probability,
+            origins[level, 0],
+            origins[level, 1],
+            resolutions[level],
+            points,
+            pose,
+            prior_pose,
+            prior_information,
+            residual_weight,
+            iterations_finest if level == 0 else iterations_coarse,
+            convergence_m,
+            convergence_rad,
+            max_step_m,
+            max_step_rad,
+            weights,
+        )
+    _hessian(
+        finest,
+        origins[0, 0],
+        origins[0, 1],
+        resolutions[0],
+        points,
+        pose[0],
+        pose[1],
+        pose[2],
+        weights,
+        hessian,
+        np.zeros(3),
+    )
+    return done
+
+
 def _update_cells(
     log_odds: NDArray[np.float32],
     probability: NDArray[np.float32],
@@ -1141,6 +1202,7 @@ if AVAILABLE:
     _hessian = njit(cache=True, nogil=True)(_hessian)
     _wrap = njit(cache=True, nogil=True)(_wrap)
     _gauss_newton_level = njit(cache=True, nogil=True)(_gauss_newton_level)
+    _match_levels = njit(cache=True, nogil=True)(_match_levels)
     _update_cells = njit(cache=True, nogil=True)(_update_cells)
     _max_pool = njit(cache=True, nogil=True)(_max_pool)
     _observed_log_odds = njit(cache=True, nogil=True)(_observed_log_odds)
@@ -1178,6 +1240,7 @@ fan_cells = _fan_cells
 fan_polygons = _fan_polygons
 fan_batch = _fan_batch
 gauss_newton_level = _gauss_newton_level
+match_levels = _match_levels
 nearest_in_cells = _nearest_in_cells
 point_to_line_normal_equations = _point_to_line_normal_equations
 refine_point_to_line = _refine_point_to_line

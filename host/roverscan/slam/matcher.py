@@ -165,6 +165,32 @@ def _match_compiled(
         prior = np.asarray(prior_pose, dtype=np.float64)
         information = np.ascontiguousarray(prior_information, dtype=np.float64)
     convergence_m, convergence_rad, max_step_m, max_step_rad = limits
+    if 1 <= len(levels) <= 3:
+        # Every level and the finest one's Hessian in one compiled call (the same arithmetic).
+        grids = [grid.probability for grid in levels]
+        hessian = np.zeros((3, 3))
+        total_iterations = kernels.match_levels(
+            grids[0],
+            grids[1 % len(grids)],
+            grids[2 % len(grids)],
+            len(levels),
+            np.array([grid.origin for grid in levels], dtype=np.float64),
+            np.array([grid.resolution for grid in levels], dtype=np.float64),
+            points,
+            pose,
+            prior,
+            information,
+            residual_weight,
+            iterations_coarse,
+            iterations_finest,
+            convergence_m,
+            convergence_rad,
+            max_step_m,
+            max_step_rad,
+            point_weights,
+            hessian,
+        )
+        return MatchResult(pose=pose, scan_hessian=hessian, iterations=int(total_iterations))
     total_iterations = 0
     for level_index in range(len(levels) - 1, -1, -1):
         grid = levels[level_index]
