@@ -316,7 +316,8 @@ def test_all_levels_matched_in_one_call_equal_level_by_level() -> None:
             grid = used[k]
             kernels.gauss_newton_level(
                 grid.probability, float(grid.origin[0]), float(grid.origin[1]), grid.resolution,
-                points, pose, start, prior, 1.0 / (0.3 * 0.3), 8 if k == 0 else 4, 1e-5, 1e-5, 0.3, 0.3, weights,
+                points, pose, start, prior, 1.0 / (0.3 * 0.3), 8 if k == 0 else 4,
+                1e-5, 1e-5, 0.3, 0.3, weights,
             )  # fmt: skip
         hessian = np.zeros((3, 3))
         grid = used[0]

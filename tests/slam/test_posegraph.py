@@ -140,3 +140,17 @@ def test_bad_input_is_refused_with_one_line_errors() -> None:
         PoseGraph(kernel="tukey")  # type: ignore[arg-type]
     with pytest.raises(RoverscanError, match="empty"):
         PoseGraph().optimize()
+
+
+def test_one_node_pose_is_the_poses_row() -> None:
+    """PoseGraph.pose(node) is poses[node] (also counted from the end), a copy; a node the graph
+    does not hold is refused."""
+    graph = PoseGraph()
+    for k in range(5):
+        graph.add_node([0.5 * k, -0.1 * k, 0.2 * k])
+    for node in (0, 3, -1, -5):
+        np.testing.assert_array_equal(graph.pose(node), graph.poses[node])
+    graph.pose(2)[0] = 99.0
+    assert graph.poses[2, 0] == 1.0
+    with pytest.raises(RoverscanError):
+        graph.pose(5)

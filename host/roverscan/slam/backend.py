@@ -25,7 +25,7 @@ from scipy.sparse import coo_matrix
 from scipy.sparse.csgraph import dijkstra
 from scipy.spatial import cKDTree
 
-from roverscan.slam import loop_kernels
+from roverscan.slam import kernels, loop_kernels
 from roverscan.slam.config import SlamConfig
 from roverscan.slam.loops import (
     LoopSearchSettings,
@@ -129,7 +129,7 @@ class KeyframeGraph:
         beyond ``loop_max_turn_during_scan_rad`` its returns are not trusted for loop closure."""
         if self.front_poses:
             z = relative(self.front_poses[-1], front_pose)
-            guess = compose(self.graph.poses[-1], z)
+            guess = compose(self.graph.pose(-1), z)
             node = self.graph.add_node(guess)
             turns = float(np.hypot(self.turns[-1], turn_rad))
             self.graph.add_edge(node - 1, node, z, self._motion_information(z, turns))
@@ -144,7 +144,10 @@ class KeyframeGraph:
         self._normals.append(None)
         kept = self.points[-1]
         if len(kept):
-            (x0, y0), (x1, y1) = kept.min(axis=0), kept.max(axis=0)
+            if loop_kernels.AVAILABLE:  # the same extremes in one compiled pass
+                (x0, y0), (x1, y1) = kernels.box_around(kept, kept[0].copy())
+            else:
+                (x0, y0), (x1, y1) = kept.min(axis=0), kept.max(axis=0)
             self._corners.append(np.array([[x0, y0], [x1, y0], [x1, y1], [x0, y1]]))
         else:
             self._corners.append(np.zeros((4, 2)))

@@ -152,6 +152,12 @@ class PoseGraph:
         """Number of edges."""
         return self._edge_total
 
+    def pose(self, node: int) -> FloatArray:
+        """Node ``node``'s current pose (3,), a copy (without copying every pose as :attr:`poses`)."""
+        if not -self._node_total <= node < self._node_total:
+            raise RoverscanError(f"pose graph has no node {node}: it has {self._node_total} nodes")
+        return self._pose_store[node % self._node_total].copy()
+
     @property
     def poses(self) -> FloatArray:
         """Current node poses (N, 3), a copy."""
