@@ -53,6 +53,8 @@ from roverscan.slam.se2 import (
 
 FloatArray = NDArray[np.float64]
 
+# A rebuilt map's keyframes are drawn this many at a time (LogOddsGrid.draw_fans' arrays).
+_REBUILD_BATCH = 128
 # Scans with fewer usable returns than this are not matched (the prediction is kept).
 _MIN_POINTS_TO_MATCH = 10
 
@@ -660,20 +662,23 @@ def rebuilt_map(
     grid.ensure_contains(lower, upper, margin_m=4 * grid.resolution, empty=True)
     grid.defer_probability()  # computed once at the end
     if kernels.AVAILABLE and drawn:
-        # Every drawn keyframe's returns, windows, polygons and cells in one compiled call, then
-        # the fill and the cell update fan by fan (draw_fans): the same map as update_map's.
-        kept = [keyframes.points[k] for k in drawn]
-        starts = np.zeros(len(drawn) + 1, dtype=np.int64)
-        starts[1:] = np.cumsum([len(p) for p in kept])
-        LogOddsGrid.draw_fans(
-            finest,
-            poses[np.asarray(drawn, dtype=np.intp)],
-            np.array([sensor_position(poses[k], mount) for k in drawn], dtype=np.float64).reshape(-1, 2),
-            np.ascontiguousarray(np.concatenate(kept), dtype=np.float64),
-            starts,
-            np.concatenate([beams[k][0] for k in drawn]).astype(np.intp),
-            np.array([beams[k][1] for k in drawn], dtype=np.int64),
-        )
+        # The drawn keyframes' returns, windows, polygons and cells in one compiled call per
+        # _REBUILD_BATCH of them, then the fill and the cell update fan by fan (draw_fans): the
+        # same map as update_map's, the batch's arrays bounded (Freiburg 079 draws ~850 fans).
+        for first in range(0, len(drawn), _REBUILD_BATCH):
+            batch = drawn[first : first + _REBUILD_BATCH]
+            kept = [keyframes.points[k] for k in batch]
+            starts = np.zeros(len(batch) + 1, dtype=np.int64)
+            starts[1:] = np.cumsum([len(p) for p in kept])
+            LogOddsGrid.draw_fans(
+                finest,
+                poses[np.asarray(batch, dtype=np.intp)],
+                np.array([sensor_position(poses[k], mount) for k in batch], dtype=np.float64).reshape(-1, 2),
+                np.ascontiguousarray(np.concatenate(kept), dtype=np.float64),
+                starts,
+                np.concatenate([beams[k][0] for k in batch]).astype(np.intp),
+                np.array([beams[k][1] for k in batch], dtype=np.int64),
+            )
     else:
         for k in drawn:
             beam_order, sample_count = beams[k]
