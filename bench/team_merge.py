@@ -164,7 +164,9 @@ def delivered_products(survey: SurveyMap, truth, world_name: str) -> dict:  # ty
     if survey.merge is not None:
         report["merge"] = survey.merge.report_section()
     with tempfile.TemporaryDirectory() as out:
-        add_products(report, survey, Path(out), StageTimer(), silent, f"2D map — {world_name}")
+        report["missing"] = add_products(
+            report, survey, Path(out), StageTimer(), silent, f"2D map — {world_name}"
+        )
     score_report(report, survey, truth)
     delivered = survey.cloud.points if survey.delivered_points is None else survey.delivered_points
     assert survey.point_kinds is not None
@@ -217,6 +219,8 @@ def print_products(report: dict) -> list[tuple[str, float, bool]]:  # type: igno
         rows.append(f"{row['name']} {err:+.2f}{unit}{'' if ok else ' MISSED'}")
     within = sum(ok for k, _, ok in figures if k != "walls")
     print(f"  dimensions within target {within} of {len(rows)}: " + "; ".join(rows))
+    for warning in report.get("missing", []):
+        print(f"  {warning}")
     return figures
 
 
@@ -290,6 +294,7 @@ def main() -> None:
 
     seeds = [int(s) for s in args.seeds.split(",")] if args.seeds else [args.seed]
     product_figures: list[tuple[str, str, float, bool]] = []
+    not_measured: list[str] = []
     wall0, cpu0 = time.perf_counter(), time.process_time()
     sizes = [int(r) for r in args.rovers.split(",")]
     for rovers, seed, name in ((r, seed, name) for r in sizes for seed in seeds for name in args.worlds):
@@ -362,9 +367,15 @@ def main() -> None:
             report = delivered_products(survey, truth, name)
             tag = f"{name} r{rovers} s{seed}"
             product_figures += [(tag, k, e, ok) for k, e, ok in print_products(report)]
+            not_measured += [
+                f"{tag} {w.split(' not measured')[0].removeprefix('dimension ')}" for w in report["missing"]
+            ]
             print(f"  products {time.process_time() - p0:.1f} s CPU")
     if args.products:
         print_products_summary(product_figures)
+        print(
+            f"  not measured: {len(not_measured)}" + (f" ({', '.join(not_measured)})" if not_measured else "")
+        )
     print(f"total {time.perf_counter() - wall0:.0f} s wall, {time.process_time() - cpu0:.0f} s CPU")
 
 
