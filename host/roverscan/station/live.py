@@ -105,6 +105,9 @@ class LiveView:
         self._channels: dict[str, foxglove.Channel] = {}
         self._windows: dict[str, RoverWindow] = {}
         self._lock = threading.Lock()
+        # One matcher at a time: the map thread and a caller of update_maps must not feed the same
+        # online SLAM together, nor count its new scans while the other is still matching them.
+        self._matching = threading.RLock()
         self._stop = threading.Event()
         self.forwarded = 0
         self.maps_published = 0
@@ -175,6 +178,10 @@ class LiveView:
 
     def match_waiting(self) -> int:
         """Match every rover's waiting horizontal scans into its online SLAM; returns scans matched."""
+        with self._matching:
+            return self._match_waiting()
+
+    def _match_waiting(self) -> int:
         matched = 0
         for rover_id in list(self._windows):
             with self._lock:
@@ -200,6 +207,10 @@ class LiveView:
 
     def update_maps(self) -> int:
         """Match what waits, then publish the map and obstacle scan of every rover with new scans."""
+        with self._matching:
+            return self._publish_new_maps()
+
+    def _publish_new_maps(self) -> int:
         self.match_waiting()
         made = 0
         for rover_id in list(self._windows):
