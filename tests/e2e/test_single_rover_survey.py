@@ -93,4 +93,8 @@ def test_cloud_as_built_without_the_surface_filter(survey: tuple[Path, dict]) ->
     built = np.asarray(o3d.io.read_point_cloud(str(as_built / "cloud.ply")).points)
     assert filtered.shape == built.shape
     moved = np.linalg.norm(filtered - built, axis=1)
-    assert 0 < np.count_nonzero(moved > 1e-6) < len(moved)
+    assert np.count_nonzero(moved > 1e-6) > 0
+    # Across its plane to the local mean, and with its stretch of the track by that stretch's pose
+    # correction (``cloud.denoise.align_to_planes``): by centimetres, not more.
+    assert report["cloud"]["denoised"]["aligned_segments"] > 0
+    assert float(np.percentile(moved, 99)) < 0.15

@@ -54,21 +54,35 @@ def wall_range_noise(cloud: Cloud, segmentation: Segmentation) -> dict[str, floa
 def denoise_cloud(cloud: Cloud, segmentation: Segmentation) -> DenoiseResult:
     """The cloud's points with the range noise of every wall, floor and ceiling averaged out
     along the surface (``roverscan.cloud.denoise``); needs the cloud's range σ."""
-    from roverscan.cloud.denoise import denoise_surfaces
+    from roverscan.cloud.denoise import align_to_planes, denoise_surfaces
     from roverscan.segment.planes import PlaneKind
 
     if cloud.range_sigma_m is None:
         raise ValueError("the cloud carries no range sigma")
     surfaces = [PlaneKind.WALL, PlaneKind.FLOOR, PlaneKind.CEILING]
     chosen = np.array([i for i, p in enumerate(segmentation.planes) if p.kind in surfaces], dtype=np.int64)
-    return denoise_surfaces(
-        cloud.points,
+    normals = np.array([p.normal for p in segmentation.planes])
+    offsets = np.array([p.offset_m for p in segmentation.planes])
+    aligned = None
+    if cloud.stamps is not None:
+        # One rover's cloud (a merged one carries no times): each stretch of its track corrected
+        # against the wall planes first.
+        walls = np.array(
+            [i for i, p in enumerate(segmentation.planes) if p.kind == PlaneKind.WALL], dtype=np.int64
+        )
+        aligned = align_to_planes(
+            cloud.points, segmentation.labels, normals, offsets, cloud.range_sigma_m, cloud.stamps, walls
+        )
+    result = denoise_surfaces(
+        cloud.points if aligned is None else aligned.points,
         segmentation.labels,
-        np.array([p.normal for p in segmentation.planes]),
-        np.array([p.offset_m for p in segmentation.planes]),
+        normals,
+        offsets,
         cloud.range_sigma_m,
         planes=chosen,
     )
+    result.aligned = aligned
+    return result
 
 
 def write_survey_products(
