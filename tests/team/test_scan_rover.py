@@ -2,8 +2,10 @@
 
 from __future__ import annotations
 
+import dataclasses
 import math
 
+import numpy as np
 import pytest
 from team_scans import cast_scan
 
@@ -57,7 +59,6 @@ def test_far_peer_with_too_few_returns_is_not_reported() -> None:
 def test_circle_fit_puts_the_centre_behind_the_surface() -> None:
     angles = [math.radians(a) for a in (-2.0, -1.0, 0.0, 1.0, 2.0)]
     centre = (1.0, 0.0)
-    import numpy as np
 
     pts = []
     for a in angles:
@@ -67,3 +68,29 @@ def test_circle_fit_puts_the_centre_behind_the_surface() -> None:
     cx, cy = fit_circle_centre(np.array(pts), PEER_RADIUS)
     assert cx == pytest.approx(1.0, abs=0.003)
     assert cy == pytest.approx(0.0, abs=0.003)
+
+
+def test_scans_together_find_what_each_scan_finds_alone() -> None:
+    # A peer, a look-alike, a pillar, a scan with nothing in it and one whose returns are out of
+    # angle order: candidates_of cuts no cluster across two scans' returns laid end to end.
+    peer, pole = (1.2, -0.4, PEER_RADIUS), (2.8, 0.9, PEER_RADIUS)
+    scans = [
+        cast_scan([peer, pole], stamp=100.0, noise_m=0.002, seed=1),
+        cast_scan([], stamp=100.1),
+        cast_scan([(2.0, -1.0, 0.2), (0.8, 0.3, PEER_RADIUS)], stamp=100.2, noise_m=0.002, seed=2),
+        cast_scan([(-1.5, 0.2, PEER_RADIUS)], stamp=100.3, seed=3),
+    ]
+    shuffled = scans[3]
+    order = np.random.default_rng(4).permutation(len(shuffled.angles))
+    scans[3] = dataclasses.replace(
+        shuffled,
+        angles=shuffled.angles[order],
+        ranges=shuffled.ranges[order],
+        intensities=shuffled.intensities[order],
+        time_offsets=shuffled.time_offsets[order],
+    )
+    detector = ScanRoverDetector()
+    alone = [detector.candidates_of([scan])[0] for scan in scans]
+    assert [len(found) for found in alone] == [2, 0, 1, 1]
+    assert detector.candidates_of(scans) == alone
+    assert detector.candidates_of(scans[1:3]) == alone[1:3]

@@ -58,6 +58,10 @@ def _placed(points: FloatArray, pose: FloatArray) -> FloatArray:
     return points @ m[:3, :3].T + m[:3, 3]
 
 
+# Up to this many cells of the two clouds' box, ``overlap_mask`` marks them in a dense table.
+OVERLAP_TABLE_CELLS = 4_000_000
+
+
 def overlap_mask(points: FloatArray, other: FloatArray, cell_m: float = 0.5) -> NDArray[np.bool_]:
     """Which of ``points`` lie in a 3D cell of ``cell_m`` (or one of its 26 neighbours) that also
     holds points of ``other``: the region both clouds cover."""
@@ -68,12 +72,29 @@ def overlap_mask(points: FloatArray, other: FloatArray, cell_m: float = 0.5) -> 
         np.int64
     )
 
+    other_cells = np.floor((other - lo) / cell_m).astype(np.int64)
+    point_cells = np.floor((points - lo) / cell_m).astype(np.int64)
+    if int(np.prod(dims)) <= OVERLAP_TABLE_CELLS:
+        # A dense table of the cells: the occupied ones marked, grown by one cell along each axis
+        # in turn (the 26 neighbours), then looked up per point.
+        grown = np.zeros(tuple(int(d) for d in dims), dtype=bool)
+        grown[other_cells[:, 0], other_cells[:, 1], other_cells[:, 2]] = True
+        for axis in range(3):
+            ahead = [slice(None)] * 3
+            behind = [slice(None)] * 3
+            ahead[axis], behind[axis] = slice(1, None), slice(None, -1)
+            shifted = grown.copy()
+            shifted[tuple(ahead)] |= grown[tuple(behind)]
+            shifted[tuple(behind)] |= grown[tuple(ahead)]
+            grown = shifted
+        return grown[point_cells[:, 0], point_cells[:, 1], point_cells[:, 2]]
+
     def keys(cells: NDArray[np.int64]) -> NDArray[np.int64]:
         return (cells[:, 0] * dims[1] + cells[:, 1]) * dims[2] + cells[:, 2]
 
     # The occupied cells first (far fewer than the points), then their neighbourhoods.
-    cells = np.unique(np.floor((other - lo) / cell_m).astype(np.int64), axis=0)
-    grown = np.unique(
+    cells = np.unique(other_cells, axis=0)
+    grown_keys = np.unique(
         np.concatenate(
             [
                 keys(cells + np.array([dx, dy, dz]))
@@ -83,7 +104,7 @@ def overlap_mask(points: FloatArray, other: FloatArray, cell_m: float = 0.5) -> 
             ]
         )
     )
-    return np.isin(keys(np.floor((points - lo) / cell_m).astype(np.int64)), grown)
+    return np.isin(keys(point_cells), grown_keys)
 
 
 def refine_transform_icp(

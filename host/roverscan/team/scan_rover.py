@@ -58,25 +58,43 @@ class ScanRoverDetector:
     def candidates(self, scan: LaserScan) -> list[tuple[float, float, float]]:
         """Centres (x, y) in the lidar frame of every free-standing cluster of the right size, each
         with the mean time of its returns (session seconds): the time the peer was there."""
-        ok = scan.valid
-        angles = scan.angles[ok]
-        ranges = scan.ranges[ok]
-        times = scan.sample_times[ok]
-        if angles.size < self.min_points + 2:
-            return []
-        if np.any(angles[1:] < angles[:-1]):
-            order = np.argsort(angles)
-            angles, ranges, times = angles[order], ranges[order], times[order]
+        return self.candidates_of([scan])[0]
+
+    def candidates_of(self, scans: Sequence[LaserScan]) -> list[list[tuple[float, float, float]]]:
+        """:meth:`candidates` of every scan, the clusters of all the scans cut, sized and sorted
+        out in one pass over their returns laid end to end (a scan's last return always ends a
+        cluster); only the few clusters that pass are looked at scan by scan."""
+        found: list[list[tuple[float, float, float]]] = [[] for _ in scans]
+        kept_scans: list[int] = []
+        parts: list[tuple[FloatArray, FloatArray, FloatArray]] = []
+        for i, scan in enumerate(scans):
+            ok = scan.valid
+            angles = scan.angles[ok]
+            if angles.size < self.min_points + 2:
+                continue
+            ranges = scan.ranges[ok]
+            times = scan.sample_times[ok]
+            if np.any(angles[1:] < angles[:-1]):
+                order = np.argsort(angles)
+                angles, ranges, times = angles[order], ranges[order], times[order]
+            kept_scans.append(i)
+            parts.append((angles, ranges, times))
+        if not parts:
+            return found
+        sizes = np.array([len(a) for a, _, _ in parts])
+        offsets = np.concatenate([[0], np.cumsum(sizes)])
+        angles = np.concatenate([a for a, _, _ in parts])
+        ranges = np.concatenate([r for _, r, _ in parts])
         xy = np.column_stack([ranges * np.cos(angles), ranges * np.sin(angles)])
         step = np.diff(angles)
         gap = np.linalg.norm(np.diff(xy, axis=0), axis=1)
         # Neighbours on one surface are at most about one beam spacing apart (plus the incidence).
         allowed = self.cluster_gap_m + 2.5 * np.minimum(ranges[:-1], ranges[1:]) * step
-        breaks = np.flatnonzero(gap > allowed) + 1
+        cut = gap > allowed
+        cut[offsets[1:-1] - 1] = True  # no cluster runs from one scan into the next
+        breaks = np.flatnonzero(cut) + 1
         starts = np.concatenate([[0], breaks])
         ends = np.concatenate([breaks, [len(ranges)]])
-        max_step = 3.0 * float(np.median(step)) if step.size else 0.0
-        found: list[tuple[float, float, float]] = []
         radius = self.diameter_m / 2.0
         # Size, range and chord of every cluster at once; only the few that pass are looked at.
         nearest = np.minimum.reduceat(ranges, starts)
@@ -86,13 +104,26 @@ class ScanRoverDetector:
             & (nearest <= self.max_range_m)
             & (chords <= self.diameter_m + self.width_margin_m)
         )
-        for s, e, near in zip(starts[keep], ends[keep], nearest[keep].tolist(), strict=True):
+        owner = np.searchsorted(offsets, starts[keep], side="right") - 1
+        max_steps: dict[int, float] = {}
+        for part, s, e, near in zip(
+            owner.tolist(), starts[keep].tolist(), ends[keep].tolist(), nearest[keep].tolist(), strict=True
+        ):
+            part_angles, part_ranges, part_times = parts[part]
+            first = int(offsets[part])
+            if part not in max_steps:
+                part_step = np.diff(part_angles)
+                max_steps[part] = 3.0 * float(np.median(part_step)) if part_step.size else 0.0
+            max_step = max_steps[part]
+            s, e = s - first, e - first
             if not (
-                _clear_beyond(angles, ranges, s - 1, s, near, self.background_gap_m, max_step)
-                and _clear_beyond(angles, ranges, e, e - 1, near, self.background_gap_m, max_step)
+                _clear_beyond(part_angles, part_ranges, s - 1, s, near, self.background_gap_m, max_step)
+                and _clear_beyond(part_angles, part_ranges, e, e - 1, near, self.background_gap_m, max_step)
             ):
                 continue
-            found.append((*fit_circle_centre(xy[s:e], radius), float(times[s:e].mean())))
+            found[kept_scans[part]].append(
+                (*fit_circle_centre(xy[first + s : first + e], radius), float(part_times[s:e].mean()))
+            )
         return found
 
     def detect(
@@ -108,8 +139,7 @@ class ScanRoverDetector:
         """
         c, s = math.cos(mount.yaw), math.sin(mount.yaw)
         sightings: list[PeerSighting] = []
-        for scan in scans:
-            centres = self.candidates(scan)
+        for scan, centres in zip(scans, self.candidates_of(scans), strict=True):
             if not centres:
                 continue
             base = [(mount.x_m + c * x - s * y, mount.y_m + s * x + c * y) for x, y, _ in centres]
