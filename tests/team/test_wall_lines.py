@@ -11,14 +11,11 @@ from roverscan.config.rover import LidarSpec
 from roverscan.slam.posegraph import PoseGraph
 from roverscan.slam.se2 import inverse, relative, transform_points
 from roverscan.team.wall_lines import (
-    LINE_BAND_M,
-    LINE_MAX_GAP_M,
     LINE_MIN_LENGTH_M,
     SIGHTING_STRIDE,
     KeyframeView,
     WallLine,
     find_wall_lines,
-    join_lines,
     line_candidates,
     line_facing,
     line_sightings,
@@ -73,44 +70,6 @@ def test_collinear_walls_far_apart_are_separate_lines() -> None:
     lines = find_wall_lines(points)
     assert len(lines) == 2
     assert all(9.5 < ln.end_m - ln.start_m < 10.5 for ln in lines)
-
-
-def _line(a: tuple[float, float], b: tuple[float, float]) -> WallLine:
-    """The line from a to b, its pose at the middle."""
-    a_, b_ = np.asarray(a, float), np.asarray(b, float)
-    yaw = math.atan2(b_[1] - a_[1], b_[0] - a_[0])
-    half = 0.5 * float(np.linalg.norm(b_ - a_))
-    return WallLine(np.array([*(0.5 * (a_ + b_)), yaw]), -half, half)
-
-
-def test_lines_on_one_wall_once_solved_are_joined_and_others_are_not() -> None:
-    # A 60 m wall split into a long line and a part of it 4 cm and 0.1° off; the far face of the
-    # same wall 20 cm behind; a collinear wall beyond a long gap; a crossing wall.
-    tilt = math.radians(0.1)
-    lines = [
-        _line((0.0, 0.0), (60.0, 0.0)),
-        _line((-1.0, 0.04), (18.0, 0.04 + 19.0 * math.tan(tilt))),
-        _line((0.0, -0.2), (30.0, -0.2)),
-        _line((60.0 + LINE_MAX_GAP_M + 1.0, 0.0), (75.0, 0.0)),
-        _line((10.0, -5.0), (10.0, 5.0)),
-    ]
-    solved = np.array([line.pose for line in lines])
-    joined = join_lines(lines, solved)
-    assert len(joined) == 4
-    wall = next(line for line in joined if abs(line.pose[1]) < 1e-9 and line.end_m - line.start_m > 60.0)
-    # It runs along the long line, over both runs.
-    assert wall.pose[2] == 0.0
-    assert math.isclose(wall.pose[0] + wall.start_m, -1.0) and math.isclose(wall.pose[0] + wall.end_m, 60.0)
-    # The same part farther off the long line than the band stays its own line.
-    apart = [lines[0], _line((-1.0, LINE_BAND_M + 0.01), (18.0, LINE_BAND_M + 0.01))]
-    assert len(join_lines(apart, np.array([line.pose for line in apart]))) == 2
-    # Only a host line takes others in.
-    hosts = [False, True, True, True, True]
-    assert len(join_lines(lines, solved, hosts)) == 5
-    # Joining is judged at the solved poses, not the found ones.
-    moved = solved.copy()
-    moved[1, 1] += 0.3
-    assert len(join_lines(lines, moved)) == 5
 
 
 def test_a_sighting_places_the_keyframe_across_the_wall_and_in_heading_only() -> None:

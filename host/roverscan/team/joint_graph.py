@@ -58,10 +58,8 @@ from roverscan.team.observations import FloatArray, sightings_array
 from roverscan.team.relative_pose import UWB_SIGMA_M, _with_turn_rate_sigma
 from roverscan.team.wall_lines import (
     KeyframeView,
-    WallLine,
     candidate_sightings,
     find_wall_lines,
-    join_lines,
     line_candidates,
     line_facing,
     near_points,
@@ -133,14 +131,6 @@ MATCH_CORRELATION_M = 3.0
 MATCH_HEADING = False
 # Long straight walls as line nodes, tied to every keyframe that sees them (``wall_lines``).
 WALL_LINES = True
-# Whether lines that the solved graph puts on one straight wall are joined and the graph solved
-# again (``wall_lines.join_lines``), into a line at least ``JOIN_HOST_MIN_LENGTH_M`` long that two
-# rovers saw. Measured on cached maps at 79b3bfd (fifteen sessions) and not kept: the featureless
-# corridor seed 1's delivered walls 2.87 -> 0.72 cm (its r2 turned 0.1° with its part of the wall
-# split from r1's), walls mean 1.26 -> 1.15 cm, but the new building seed 1 meeting 2.8 -> 3.1 cm
-# (out of target) and its three-rover walls 1.42 -> 1.88 cm (docs/team.md).
-JOIN_LINES = False
-JOIN_HOST_MIN_LENGTH_M = 20.0
 # After solving, the survey is laid back onto the reference rover's own trajectory as a whole
 # (``_reference_gauge``) instead of staying pinned at its first pose.
 REGAUGE = True
@@ -505,13 +495,6 @@ def optimise_team(
         extra[meeting.b] += stamps
 
     graph = PoseGraph()
-    # Every edge but the wall lines', kept to build the graph again for a second pass of the lines.
-    base_edges: list[tuple[int, int, FloatArray, FloatArray, bool]] = []
-
-    def add_edge(i: int, j: int, z: FloatArray, information: FloatArray, robust: bool = False) -> None:
-        graph.add_edge(i, j, z, information, robust=robust)
-        base_edges.append((i, j, z, information, robust))
-
     chains: dict[str, RoverChain] = {}
     counts = {"trajectory": 0, "relation": 0, "sighting": 0, "uwb": 0, "scan_match": 0, "wall_line": 0}
     kinds: list[str] = []
@@ -530,7 +513,7 @@ def optimise_team(
         steps = relative(local[:-1], local[1:])
         infos = _motion_informations(steps, config, degenerate, doubt)
         for k in range(len(nodes) - 1):
-            add_edge(int(nodes[k]), int(nodes[k + 1]), steps[k], infos[k])
+            graph.add_edge(int(nodes[k]), int(nodes[k + 1]), steps[k], infos[k])
             kinds.append("trajectory")
         key_nodes = nodes[np.clip(np.searchsorted(node_stamps, key_stamps - NODE_MERGE_S), 0, len(nodes) - 1)]
         chains[rover.rover_id] = RoverChain(rover.rover_id, node_stamps, nodes, initial, keyframes, key_nodes)
@@ -542,7 +525,7 @@ def optimise_team(
             continue
         a, b = chains[relation.a], chains[relation.b]
         z, information = _relation_edge(relation, by_id[relation.a], by_id[relation.b], a, b)
-        add_edge(int(a.nodes[0]), int(b.nodes[0]), z, information)
+        graph.add_edge(int(a.nodes[0]), int(b.nodes[0]), z, information)
         kinds.append("relation")
 
     for meeting, uwb in zip(used, uwb_by_meeting, strict=True):
@@ -555,7 +538,7 @@ def optimise_team(
             for row, info in zip(rows, _sighting_information(rows), strict=True):
                 i, j = observer.node_at(row[0]), peer.node_at(row[0])
                 z = np.array([row[1] * math.cos(row[2]), row[1] * math.sin(row[2]), 0.0])
-                add_edge(i, j, z, info, robust=True)
+                graph.add_edge(i, j, z, info, robust=True)
                 kinds.append("sighting")
                 _count(pair_edges, meeting.a, meeting.b)
         ant_a = by_id[meeting.a].config.uwb.antenna
@@ -574,7 +557,7 @@ def optimise_team(
             info = np.zeros((3, 3))
             info[:2, :2] = np.outer(u, u) / sigma**2
             z = np.array([*(rel[:2] + (measured - planar) * u), 0.0])
-            add_edge(i, j, z, info, robust=True)
+            graph.add_edge(i, j, z, info, robust=True)
             kinds.append("uwb")
             _count(pair_edges, meeting.a, meeting.b)
 
@@ -588,40 +571,14 @@ def optimise_team(
                 edges += _grid_match_edges(by_id[a_id], chains[a_id], chains[b_id], placements[a_id], poses)
             for edge, share in zip(edges, _independent_shares(edges), strict=True):
                 information = edge.information if MATCH_HEADING else position_only(edge.information)
-                add_edge(edge.i, edge.j, edge.z, information * share, robust=True)
+                graph.add_edge(edge.i, edge.j, edge.z, information * share, robust=True)
             kinds += ["scan_match"] * len(edges)
             scan_matches[f"{a_id}-{b_id}"] = len(edges)
             _count(pair_edges, a_id, b_id, len(edges))
 
-    base_kinds, base_pair_edges = list(kinds), dict(pair_edges)
-    lines, seen_by = (
-        _add_wall_lines(graph, placed, chains, poses, kinds, pair_edges) if WALL_LINES else ([], [])
-    )
+    line_count = _add_wall_lines(graph, placed, chains, poses, kinds, pair_edges) if WALL_LINES else 0
 
     optimised, report = graph.optimize_with_report(max_iterations=30)
-    rover_nodes = len(poses)
-    joined = lines
-    if JOIN_LINES:
-        # Only a long line that two rovers saw takes others in: where the graph related them.
-        shared = [
-            len(rovers) >= 2 and line.end_m - line.start_m >= JOIN_HOST_MIN_LENGTH_M
-            for line, rovers in zip(lines, seen_by, strict=True)
-        ]
-        joined = join_lines(lines, optimised[rover_nodes : rover_nodes + len(lines)], shared)
-    if len(joined) < len(lines):
-        # A wall that the placement's error split into one line per rover (or per part of a
-        # route) is one line once the graph has related them: solved again from there with the
-        # same edges and the joined lines, seen from the solved poses.
-        graph = PoseGraph()
-        for pose in optimised[:rover_nodes]:
-            graph.add_node(pose)
-        graph.anchor(int(chains[reference].nodes[0]))
-        for i, j, z, information, robust in base_edges:
-            graph.add_edge(i, j, z, information, robust=robust)
-        kinds, pair_edges = list(base_kinds), dict(base_pair_edges)
-        lines, _ = _add_wall_lines(graph, placed, chains, optimised[:rover_nodes], kinds, pair_edges, joined)
-        optimised, report = graph.optimize_with_report(max_iterations=30)
-    line_count = len(lines)
     for kind in kinds:
         counts[kind] += 1
     weights = report.edge_weights
@@ -766,12 +723,10 @@ def _add_wall_lines(
     poses: FloatArray,
     kinds: list[str],
     pair_edges: dict[str, int],
-    lines: list[WallLine] | None = None,
-) -> tuple[list[WallLine], list[set[str]]]:
-    """The long straight walls of the placed rovers' keyframes (``lines``, or found at ``poses``)
-    as line nodes, and every keyframe's sighting of one as an edge (``wall_lines``); returns the
-    lines added and, per line, the rovers that saw it. A line seen by two rovers ties them: both
-    rovers' sightings of it count in ``pair_edges``."""
+) -> int:
+    """The long straight walls of the placed rovers' keyframes as line nodes, and every keyframe's
+    sighting of one as an edge (``wall_lines``); returns how many lines were added. A line seen by
+    two rovers ties them: both rovers' sightings of it count in ``pair_edges``."""
     views: dict[str, list[KeyframeView]] = {}
     for rover in placed:
         chain = chains[rover.rover_id]
@@ -784,11 +739,10 @@ def _add_wall_lines(
                 views[rover.rover_id].append(
                     KeyframeView(int(node), near, transform_points(poses[node], near), mount_xy)
                 )
-    if lines is None:
-        survey_points = [v.survey for rover_views in views.values() for v in rover_views]
-        lines = find_wall_lines(np.concatenate(survey_points)) if survey_points else []
+    survey_points = [v.survey for rover_views in views.values() for v in rover_views]
+    lines = find_wall_lines(np.concatenate(survey_points)) if survey_points else []
     if not lines:
-        return [], []
+        return 0
     line_nodes = [graph.add_node(line.pose) for line in lines]
     seen: list[dict[str, int]] = [{} for _ in lines]  # per line: rover → sightings
     candidates = {r: line_candidates(lines, rover_views, poses) for r, rover_views in views.items()}
@@ -810,7 +764,7 @@ def _add_wall_lines(
         for x, a_id in enumerate(ids):
             for b_id in ids[x + 1 :]:
                 _count(pair_edges, a_id, b_id, by_rover[a_id] + by_rover[b_id])
-    return lines, [set(by_rover) for by_rover in seen]
+    return len(lines)
 
 
 def well_constrained(information: FloatArray) -> FloatArray:

@@ -23,11 +23,6 @@ wall seen by a rover along its route (and by the other rover along its own) is o
    an edge from the line's node to the keyframe's node that says how far from the line the
    keyframe is and at what angle to it — nothing along it (a tiny information keeps the line's
    own position along itself defined). All such edges are robust.
-4. **Joined once solved** (``join_lines``): a long wall that the placement's error split into
-   two lines (one rover's part of it, or the near part of one rover's route, more than the band
-   off the rest) lies on one line once the graph has related the rovers; lines that then lie
-   on a long line two rovers saw are joined into it and the graph is solved again from there
-   (``joint_graph.JOIN_LINES``; measured and not kept, docs/team.md).
 """
 
 from __future__ import annotations
@@ -56,8 +51,6 @@ LINE_MAX_GAP_M = 2.0
 LINE_MIN_LENGTH_M = 8.0
 # Fewest cells per metre of a kept run (a wall seen along its length fills about 20 per metre).
 LINE_MIN_CELLS_PER_M = 5.0
-# Lines within this angle (rad) of each other may be joined once solved (``join_lines``).
-JOIN_ANGLE_RAD = HOUGH_ANGLE_RAD
 # At most this many lines.
 MAX_LINES = 40
 # A keyframe's returns this close (m) to a line are its sighting of the line.
@@ -163,60 +156,6 @@ def find_wall_lines(points: FloatArray) -> list[WallLine]:
         votes -= np.bincount(flat[members].ravel(), minlength=len(votes))
         votes[best] = 0
     return lines
-
-
-def join_lines(
-    lines: Sequence[WallLine], solved: FloatArray, hosts: Sequence[bool] | None = None
-) -> list[WallLine]:
-    """``lines`` with their node poses as solved (``solved``, (L, 3)), those that now lie on one
-    straight wall joined into one. Longest first, a line joins the first longer kept line that it
-    lies on: within ``JOIN_ANGLE_RAD`` of it, its ends within ``LINE_BAND_M`` of it, and their runs
-    overlapping or at most ``LINE_MAX_GAP_M`` apart (each line is held against the one it joins,
-    not against the lines joined before it, so a chain of slightly turned lines is not joined).
-    A joined line keeps the longer line's solved pose and runs over all its members' runs; lines
-    that join none and that none joins come back unchanged. With ``hosts``, only the lines marked
-    there take others in (the others may still join one of them)."""
-    frames = []
-    for line, pose in zip(lines, solved, strict=True):
-        d = np.array([math.cos(pose[2]), math.sin(pose[2])])
-        frames.append(
-            (pose[:2], d, np.array([-d[1], d[0]]), pose[:2] + np.outer([line.start_m, line.end_m], d))
-        )
-    order = sorted(range(len(lines)), key=lambda k: lines[k].start_m - lines[k].end_m)
-    kept: list[int] = []
-    joined: dict[int, list[int]] = {}
-    for k in order:
-        ends = frames[k][3]
-        for host in kept:
-            if hosts is not None and not hosts[host]:
-                continue
-            origin, d, n, host_ends = frames[host]
-            if abs(math.remainder(float(solved[k, 2] - solved[host, 2]), math.pi)) > JOIN_ANGLE_RAD:
-                continue
-            if np.abs((ends - origin) @ n).max() > LINE_BAND_M:
-                continue
-            run = np.sort((ends - origin) @ d)
-            host_run = np.sort((host_ends - origin) @ d)
-            if max(run[0], host_run[0]) - min(run[1], host_run[1]) > LINE_MAX_GAP_M:
-                continue
-            joined[host].append(k)
-            break
-        else:
-            kept.append(k)
-            joined[k] = []
-    out = []
-    for host in sorted(kept):
-        if not joined[host]:
-            out.append(lines[host])
-            continue
-        origin, d, _, _ = frames[host]
-        along = np.concatenate([(frames[k][3] - origin) @ d for k in (host, *joined[host])])
-        out.append(
-            WallLine(
-                np.asarray(solved[host], dtype=np.float64).copy(), float(along.min()), float(along.max())
-            )
-        )
-    return out
 
 
 def near_points(points: FloatArray, mount_xy: FloatArray) -> FloatArray:
