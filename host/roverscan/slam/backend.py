@@ -144,7 +144,7 @@ class KeyframeGraph:
         self._normals.append(None)
         kept = self.points[-1]
         if len(kept):
-            if loop_kernels.AVAILABLE:  # the same extremes in one compiled pass
+            if kernels.AVAILABLE:  # the same extremes in one compiled pass
                 (x0, y0), (x1, y1) = kernels.box_around(kept, kept[0].copy())
             else:
                 (x0, y0), (x1, y1) = kept.min(axis=0), kept.max(axis=0)
