@@ -172,9 +172,6 @@ class AlignParams:
     prior_position_m: float = 0.02
     prior_heading_deg: float = 0.3
     iterations: int = 3
-    # Before each step the wall planes are fitted again (heading and offset) to the corrected
-    # points, so a plane follows the passes that agree on it (False: the segmentation's planes).
-    refit_planes: bool = False
     consistency_k: float = 3.0  # points farther from their plane than k σ (≥ floor) take no part
     consistency_floor_m: float = 0.01
     min_points: int = 30  # a segment with fewer wall points is not corrected
@@ -259,8 +256,6 @@ def align_to_planes(
         moved = xy0 + delta[seg, :2] + delta[seg, 2:3] * np.column_stack([-rel[:, 1], rel[:, 0]])
         r = np.einsum("ij,ij->i", moved, n) - offset
         use = np.abs(r) <= limit
-        if p.refit_planes:
-            n, offset, r = _refit_lines(moved, n, offset, r, np.where(use, w, 0.0), labels[member])
         # d r / d (dx, dy, dθ) = (nx, ny, nx·(−rel_y) + ny·rel_x)
         jac = np.column_stack([n[:, 0], n[:, 1], -n[:, 0] * rel[:, 1] + n[:, 1] * rel[:, 0]])
         wu = np.where(use, w, 0.0)
@@ -291,30 +286,3 @@ def align_to_planes(
         float(np.sqrt(np.mean(np.sum(shift**2, axis=1)))),
         float(np.degrees(np.sqrt(np.mean(delta[used, 2] ** 2)))) if used.any() else 0.0,
     )
-
-
-def _refit_lines(
-    xy: FloatArray, n: FloatArray, offset: FloatArray, r: FloatArray, w: FloatArray, plane: NDArray[np.int64]
-) -> tuple[FloatArray, FloatArray, FloatArray]:
-    """Each plane's horizontal normal turned and its offset moved (one weighted least-squares step
-    per plane, small angle) to fit its points ``xy`` with residuals ``r``; the points' normals,
-    offsets and residuals after it."""
-    ids, inv = np.unique(plane, return_inverse=True)
-    perp = np.column_stack([-n[:, 1], n[:, 0]])
-    a = np.einsum("ij,ij->i", perp, xy)  # d r / d φ; d r / d offset = −1
-    k = len(ids)
-    sw = np.bincount(inv, weights=w, minlength=k)
-    swa = np.bincount(inv, weights=w * a, minlength=k)
-    swaa = np.bincount(inv, weights=w * a * a, minlength=k)
-    swr = np.bincount(inv, weights=w * r, minlength=k)
-    swar = np.bincount(inv, weights=w * a * r, minlength=k)
-    det = swaa * sw - swa**2
-    ok = (sw > 0) & (det > 1e-9 * np.maximum(swaa * sw, 1e-300))
-    # Minimise Σ w (r + a φ − δ)²: [Σwaa −Σwa; −Σwa Σw] (φ, δ) = (−Σwar, Σwr).
-    phi = np.where(ok, (-swar * sw + swa * swr) / np.where(ok, det, 1.0), 0.0)
-    dof = np.where(ok, (swaa * swr - swa * swar) / np.where(ok, det, 1.0), 0.0)
-    phi_p, dof_p = phi[inv], dof[inv]
-    n_new = n + phi_p[:, None] * perp
-    n_new /= np.linalg.norm(n_new, axis=1)[:, None]
-    offset_new = offset + dof_p
-    return n_new, offset_new, np.einsum("ij,ij->i", xy, n_new) - offset_new
