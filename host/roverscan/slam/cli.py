@@ -25,9 +25,14 @@ from roverscan.slam.config import SlamConfig
 from roverscan.slam.evaluation import (
     SICK_LOG_CONFIG,
     OdometryDriftModel,
+    RelationMatch,
+    Relations,
     consecutive_pairs,
     drifting_odometry,
     loop_pairs,
+    match_relations,
+    read_relations,
+    relation_errors,
     relative_pose_errors,
 )
 from roverscan.slam.pipeline import SlamResult, run_slam
@@ -107,27 +112,75 @@ def _errors_line(
     label: str, poses: NDArray[np.float64], reference: NDArray[np.float64], pairs: NDArray[np.intp]
 ) -> str:
     t, r = relative_pose_errors(poses, reference, pairs)
+    return _stats_line(label, t, r)
+
+
+def _stats_line(label: str, t: NDArray[np.float64], r: NDArray[np.float64], squared: bool = False) -> str:
+    """Mean ± std of the translation (m) and rotation (°) errors; with ``squared`` also those of
+    their squares (m², °²), the two figures Kümmerle et al. 2009 publish."""
     if len(t) == 0:
-        return f"  {label:<22} no pairs"
-    return (
-        f"  {label:<22} {len(t):>7} pairs  {t.mean():.4f} ± {t.std():.4f} m   "
+        return f"  {label:<24} no pairs"
+    line = (
+        f"  {label:<24} {len(t):>7} pairs  {t.mean():.4f} ± {t.std():.4f} m   "
         f"{math.degrees(r.mean()):.3f} ± {math.degrees(r.std()):.3f}°"
     )
+    if squared:
+        t2, r2 = t**2, np.degrees(r) ** 2
+        line += f"   squared {t2.mean():.6f} ± {t2.std():.6f} m², {r2.mean():.4f} ± {r2.std():.4f} °²"
+    return line
+
+
+def relations_report(
+    relations_path: Path, relations: Relations, match: RelationMatch, log_stamps: NDArray[np.float64]
+) -> list[str]:
+    """How the relations were matched to the scans, and what was left out (one line each)."""
+    lines = [
+        f"  relations {relations_path}: {relations.lines} lines, {match.exact + match.nearest} matched "
+        f"({match.exact} at scans' own stamps, {match.nearest} within {match.tolerance_s:g} s of a scan, "
+        f"pose interpolated; largest offset {match.max_offset_s:.3f} s)"
+    ]
+    if match.unmatched:
+        lines.append(
+            f"  warning: {match.unmatched} relation(s) with a stamp farther than {match.tolerance_s:g} s "
+            f"from every scan (the log spans {log_stamps[0]:.6f}–{log_stamps[-1]:.6f} s), left out"
+        )
+    if match.same_scan:
+        lines.append(f"  warning: {match.same_scan} relation(s) with both stamps at the same scan, left out")
+    if relations.bad_lines:
+        lines.append(
+            f"  warning: {relations.bad_lines} malformed relation line(s) skipped; "
+            f"first: {relations.first_bad}"
+        )
+    return lines
 
 
 def run_bench(
     data: SlamInput,
-    reference: NDArray[np.float64],
+    reference: NDArray[np.float64] | None,
     synthetic_odometry: bool,
     measure_memory: bool,
     config: SlamConfig,
     model: OdometryDriftModel | None = None,
+    relations: RelationMatch | None = None,
 ) -> tuple[SlamResult, list[str]]:
     """Run the SLAM on ``data`` and return the result with the report's lines; ``model`` is the
-    drift of the synthesised odometry (default :class:`OdometryDriftModel`)."""
+    drift of the synthesised odometry (default :class:`OdometryDriftModel`). Scored against the
+    reference poses (one per scan) over consecutive and loop pairs, and against ``relations``
+    (matched to the scans' stamps); at least one of the two must be given."""
     stamps = np.array([s.stamp for s in data.scans])
     model = model or OdometryDriftModel()
-    odometry = drifting_odometry(stamps, reference, model) if synthetic_odometry else data.odometry
+    if reference is None and relations is None:
+        raise RoverscanError(f"{data.path}: nothing to score against (no reference poses, no relations)")
+    if synthetic_odometry and reference is None:
+        raise RoverscanError(
+            f"{data.path}: synthetic odometry is made from reference poses, and there are none; "
+            "run with --no-synthetic-odometry to use the input's own odometry"
+        )
+    if synthetic_odometry:
+        assert reference is not None
+        odometry = drifting_odometry(stamps, reference, model)
+    else:
+        odometry = data.odometry
     # The process's first run also loads the compiled kernels from numba's cache (~0.7 s of CPU,
     # once per process, whatever the log's length: a third of ACES's run); the throughput is that
     # of the second run, the first one's CPU time reported beside it.
@@ -141,20 +194,39 @@ def run_bench(
     cpu = time.process_time() - cpu_started
     if not np.array_equal(first.poses, result.poses):
         raise RoverscanError("the SLAM gave different poses in two runs on the same input")
-    loops = loop_pairs(reference)
     lines = [
         f"{data.path}: {len(data.scans)} scans, {len(result.keyframe_scans)} keyframes, "
         f"{len(result.loop_closures)} loop closures"
     ]
     if synthetic_odometry:
         lines.append(f"  odometry synthesised from the reference: {model}")
-    lines.append(_errors_line("SLAM consecutive", result.poses, reference, consecutive_pairs(len(stamps))))
-    lines.append(_errors_line("SLAM loops (<1.5 m, >60)", result.poses, reference, loops))
-    if odometry:
-        odo = np.array([(o.x, o.y, o.yaw) for o in odometry])
+    elif odometry:
+        lines.append(f"  the input's own odometry: {len(odometry)} readings")
+    else:
+        lines.append("  warning: the input carries no odometry: the SLAM matched the scans alone")
+    odo = np.array([(o.x, o.y, o.yaw) for o in odometry]).reshape(-1, 3)
+    odo_stamps = np.array([o.stamp for o in odometry])
+    if reference is not None:
+        loops = loop_pairs(reference)
+        lines.append(
+            _errors_line("SLAM consecutive", result.poses, reference, consecutive_pairs(len(stamps)))
+        )
+        lines.append(_errors_line("SLAM loops (<1.5 m, >60)", result.poses, reference, loops))
         if len(odo) == len(stamps):
             lines.append(_errors_line("odometry consecutive", odo, reference, consecutive_pairs(len(stamps))))
             lines.append(_errors_line("odometry loops", odo, reference, loops))
+    if relations is not None:
+        t, r = relation_errors(stamps, result.poses, relations)
+        lines.append(_stats_line("SLAM relations", t, r, squared=True))
+        # The odometry at the relations' times (interpolated between its readings, the first
+        # of each stamp kept, out-of-order ones left out as the SLAM does).
+        increasing = odo_stamps > np.concatenate([[-np.inf], np.maximum.accumulate(odo_stamps)[:-1]])
+        if increasing.sum() > 1:
+            odo_match = match_relations(
+                odo_stamps[increasing], _relations_of(relations), relations.tolerance_s
+            )
+            t, r = relation_errors(odo_stamps[increasing], odo[increasing], odo_match)
+            lines.append(_stats_line("odometry relations", t, r, squared=True))
     lines.append(
         f"  throughput {len(stamps) / cpu:.0f} scans/s of CPU time ({cpu:.2f} s), "
         f"{len(stamps) / elapsed:.0f} scans/s of wall time ({elapsed:.1f} s); the process's first run "
@@ -170,6 +242,11 @@ def run_bench(
     return result, lines
 
 
+def _relations_of(match: RelationMatch) -> Relations:
+    """The matched relations as relations again (to match them to another time series)."""
+    return Relations(match.first, match.second, match.deltas, lines=len(match.deltas), bad_lines=0)
+
+
 def bench_slam(
     log: Annotated[
         Path, typer.Argument(help="CARMEN log (its stored poses are the reference) or any input.")
@@ -177,6 +254,17 @@ def bench_slam(
     reference: Annotated[
         Path | None, typer.Option(help="TUM reference, one line per scan (non-CARMEN).")
     ] = None,
+    relations: Annotated[
+        Path | None,
+        typer.Option(
+            help="Relations file of the Freiburg SLAM evaluation set ('[FIXED] t1 t2 x y z roll pitch "
+            "yaw' per line: the pose at t2 in the frame of the pose at t1), scored as well."
+        ),
+    ] = None,
+    relations_tolerance: Annotated[
+        float,
+        typer.Option(help="Largest distance (s) of a relation's stamp to a scan's for it to be scored."),
+    ] = 0.1,
     synthetic_odometry: Annotated[
         bool, typer.Option(help="Replace the odometry by drifting odometry made from the reference.")
     ] = True,
@@ -186,25 +274,57 @@ def bench_slam(
         int, typer.Option(help="Seed of the synthesised odometry's noise.")
     ] = OdometryDriftModel().seed,
 ) -> None:
-    """Relative pose error (Kümmerle et al. 2009), throughput and peak memory of the SLAM."""
+    """Relative pose error (Kümmerle et al. 2009), throughput and peak memory of the SLAM.
+
+    The reference is a TUM file (--reference), else a CARMEN log's stored poses — except with
+    --relations and --no-synthetic-odometry, where the relations alone are the reference (a raw
+    log such as intel.clf stores uncorrected poses)."""
     data = open_slam_input(log)
     for line in data.warnings():
         typer.echo(f"warning: {line}", err=True)
+    stamps = np.array([s.stamp for s in data.scans])
+    ref: NDArray[np.float64] | None = None
     if reference is not None:
         ref_stamps, ref_poses = read_tum(reference)
-        stamps = np.array([s.stamp for s in data.scans])
         if len(ref_stamps) != len(stamps) or np.abs(ref_stamps - stamps).max() > 1e-3:
             raise RoverscanError(
                 f"reference {reference} must have one line per scan of {log}, at the scans' stamps"
             )
         ref = ref_poses
-    elif data.reference is not None:
+    elif data.reference is not None and (synthetic_odometry or relations is None):
         ref = data.reference
-    else:
-        raise RoverscanError(f"{log} carries no reference poses; give one with --reference TRAJ.tum")
+    match = None
+    if relations is not None:
+        if not relations_tolerance >= 0:
+            raise RoverscanError("--relations-tolerance must be ≥ 0 s")
+        read = read_relations(relations)
+        match = match_relations(stamps, read, relations_tolerance)
+        report = relations_report(relations, read, match, stamps)
+        if match.exact + match.nearest == 0:
+            raise RoverscanError(
+                f"none of the {read.lines} relations in {relations} has both stamps within "
+                f"{relations_tolerance:g} s of a scan of {log} (its scans span {stamps[0]:.6f}–"
+                f"{stamps[-1]:.6f} s, the relations {read.first.min():.6f}–{read.second.max():.6f} s)"
+            )
+        for line in report[1:]:
+            typer.echo(line, err=True)
+    if ref is None and match is None:
+        raise RoverscanError(
+            f"{log} carries no reference poses: give --relations FILE (relations of the Freiburg SLAM "
+            "evaluation set) or --reference TRAJ.tum"
+        )
+    if synthetic_odometry and ref is None:
+        raise RoverscanError(
+            f"{log} carries no reference poses to synthesise odometry from: run with "
+            "--no-synthetic-odometry to use the log's own odometry, scored by --relations"
+        )
     config = config_for(data).model_copy(update={"loop_closure": loop_closure})
     model = OdometryDriftModel(seed=odometry_seed)
-    _, lines = run_bench(data, ref, synthetic_odometry, memory, config, model)
+    _, lines = run_bench(data, ref, synthetic_odometry, memory, config, model, match)
+    if match is not None:
+        lines.insert(2, report[0])  # after the header and the odometry's line
+        if ref is None:
+            lines.insert(1, "  reference: the relations alone (the log's stored poses are not used)")
     for line in lines:
         typer.echo(line)
 

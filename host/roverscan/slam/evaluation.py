@@ -3,6 +3,8 @@
 - Relative pose error in the manner of Kümmerle et al. 2009 ("On measuring the accuracy of SLAM
   algorithms"): for pose pairs (i, j), δ_ij = ⊖x_i ⊕ x_j and δ*_ij likewise on the reference;
   the error is δ_ij ⊖ δ*_ij, reported as translation (m) and rotation (rad) magnitudes.
+- The same over the relations of a file in the format of the Freiburg SLAM evaluation set
+  (``[FIXED] t1 t2 x y z roll pitch yaw``), matched to the scans by their stamps.
 - Absolute trajectory error after the best rigid 2D alignment (Umeyama / Kabsch, no scale).
 - Synthetic wheel odometry: the reference increments with noise proportional to distance and turn
   plus a systematic scale and heading bias, integrated — see docs/slam.md for the model.
@@ -12,14 +14,16 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from pathlib import Path
 
 import numpy as np
 from numpy.typing import NDArray
 from scipy.spatial import cKDTree
 
+from roverscan.errors import RoverscanError
 from roverscan.session.records import Odometry
 from roverscan.slam.config import SlamConfig
-from roverscan.slam.se2 import compose, relative, wrap_angle
+from roverscan.slam.se2 import compose, interpolate_se2, relative, wrap_angle
 
 FloatArray = NDArray[np.float64]
 IndexPairs = NDArray[np.intp]
@@ -184,3 +188,159 @@ def absolute_trajectory_error(positions: FloatArray, reference_positions: FloatA
     rotation = u @ np.diag([1.0, d]) @ vt
     aligned = (a - mean_a) @ rotation.T + mean_b
     return np.hypot(*(aligned - b).T)
+
+
+# Relations in the format of the Freiburg SLAM evaluation set (Kümmerle et al. 2009): one relation
+# per line, ``[FIXED] t1 t2 x y z roll pitch yaw`` — the pose at time t2 in the frame of the pose
+# at time t1 (metres, radians; the published files are planar, z = roll = pitch = 0). Cartographer
+# reads the same lines without the leading keyword; both are accepted.
+RELATION_KEYWORDS = ("FIXED",)
+# A relation's stamp counts as a scan's own when they agree to 10 µs (text written to 6 decimals).
+EXACT_STAMP_S = 1e-5
+
+
+@dataclass(frozen=True)
+class Relations:
+    """Relations read from a file: times (R,), (R,) and the relative poses (R, 3) of t2 in t1."""
+
+    first: FloatArray
+    second: FloatArray
+    deltas: FloatArray
+    lines: int  # relation lines in the file (readable or not; blank and # lines not counted)
+    bad_lines: int
+    first_bad: str = ""
+
+
+def read_relations(path: str | Path) -> Relations:
+    """Read a relations file; malformed lines are counted (``bad_lines``, the first in
+    ``first_bad``), a file with no readable relation is a one-line error."""
+    path = Path(path)
+    try:
+        text = path.read_text(encoding="ascii", errors="replace")
+    except FileNotFoundError:
+        raise RoverscanError(f"relations file {path} does not exist") from None
+    except OSError as exc:
+        raise RoverscanError(f"relations file {path} cannot be read: {exc.strerror}") from None
+    rows: list[list[float]] = []
+    lines = bad = 0
+    first_bad = ""
+    for number, line in enumerate(text.splitlines(), start=1):
+        fields = line.split()
+        if not fields or fields[0].startswith("#"):
+            continue
+        lines += 1
+        if fields[0].upper() in RELATION_KEYWORDS:
+            fields = fields[1:]
+        try:
+            if len(fields) != 8:
+                raise ValueError(f"{len(fields)} numbers instead of 8 (t1 t2 x y z roll pitch yaw)")
+            values = [float(v) for v in fields]
+            if not all(math.isfinite(v) for v in values):
+                raise ValueError("a value is not finite")
+        except ValueError as exc:
+            bad += 1
+            first_bad = first_bad or f"line {number}: {exc}"
+            continue
+        rows.append(values)
+    if not rows:
+        raise RoverscanError(
+            f"relations file {path} holds no readable relation "
+            f"('[FIXED] t1 t2 x y z roll pitch yaw' per line){'; first: ' + first_bad if first_bad else ''}"
+        )
+    table = np.array(rows, dtype=np.float64)
+    return Relations(
+        first=table[:, 0],
+        second=table[:, 1],
+        deltas=np.stack([table[:, 2], table[:, 3], wrap_angle(table[:, 7])], axis=-1),
+        lines=lines,
+        bad_lines=bad,
+        first_bad=first_bad,
+    )
+
+
+def write_relations(path: str | Path, stamps: FloatArray, reference: FloatArray, pairs: IndexPairs) -> None:
+    """Write the reference's relations for index pairs (P, 2) in the Freiburg format (FIXED lines)."""
+    i, j = pairs[:, 0], pairs[:, 1]
+    deltas = relative(reference[i], reference[j])
+    with open(path, "w", encoding="ascii") as f:
+        for a, b, (x, y, yaw) in zip(stamps[i], stamps[j], deltas, strict=True):
+            f.write(f"FIXED {a:.6f} {b:.6f} {x:.9f} {y:.9f} 0 0 0 {yaw:.9f}\n")
+
+
+@dataclass(frozen=True)
+class RelationMatch:
+    """Relations matched to the scans' stamps: per kept relation the two (fractional) scan
+    positions' times, and what was left out."""
+
+    first: FloatArray  # matched times, each within the tolerance of a scan's stamp
+    second: FloatArray
+    deltas: FloatArray
+    exact: int  # relations whose two stamps are both scans' own
+    nearest: int  # the others kept: a stamp within the tolerance of a scan, pose interpolated
+    max_offset_s: float  # the largest distance of a kept stamp to its nearest scan
+    unmatched: int  # a stamp farther than the tolerance from every scan (outside the log, or a gap)
+    same_scan: int  # both stamps nearest to the same scan (an empty relation)
+    tolerance_s: float
+
+
+def match_relations(stamps: FloatArray, relations: Relations, tolerance_s: float = 0.1) -> RelationMatch:
+    """Keep the relations whose two times are within ``tolerance_s`` of a scan's stamp
+    (``stamps`` increasing); the poses there are interpolated between the scans around them."""
+    stamps = np.asarray(stamps, dtype=np.float64)
+
+    def nearest(t: FloatArray) -> tuple[IndexPairs, FloatArray]:
+        after = (
+            np.clip(np.searchsorted(stamps, t), 1, len(stamps) - 1)
+            if len(stamps) > 1
+            else np.zeros(len(t), dtype=np.intp)
+        )
+        before = np.maximum(after - 1, 0)
+        take_after = np.abs(stamps[after] - t) < np.abs(stamps[before] - t)
+        index = np.where(take_after, after, before)
+        return index, np.abs(stamps[index] - t)
+
+    index_1, offset_1 = nearest(relations.first)
+    index_2, offset_2 = nearest(relations.second)
+    within = (offset_1 <= tolerance_s) & (offset_2 <= tolerance_s)
+    same = within & (index_1 == index_2)
+    keep = within & ~same
+    exact = keep & (offset_1 <= EXACT_STAMP_S) & (offset_2 <= EXACT_STAMP_S)
+    kept_offsets = np.maximum(offset_1, offset_2)[keep]
+    return RelationMatch(
+        first=relations.first[keep],
+        second=relations.second[keep],
+        deltas=relations.deltas[keep],
+        exact=int(exact.sum()),
+        nearest=int(keep.sum() - exact.sum()),
+        max_offset_s=float(kept_offsets.max(initial=0.0)),
+        unmatched=int((~within).sum()),
+        same_scan=int(same.sum()),
+        tolerance_s=tolerance_s,
+    )
+
+
+def poses_at_stamps(stamps: FloatArray, poses: FloatArray, times: FloatArray) -> FloatArray:
+    """The poses (one per scan, at ``stamps``) at ``times``: a scan's own pose where a time is its
+    stamp (to 10 µs), else interpolated on SE(2) between the scans around it."""
+    stamps = np.asarray(stamps, dtype=np.float64)
+    times = np.asarray(times, dtype=np.float64)
+    result = interpolate_se2(stamps, poses, times)
+    index = np.clip(np.searchsorted(stamps, times), 0, len(stamps) - 1)
+    for candidate in (index, np.maximum(index - 1, 0)):
+        own = np.abs(stamps[candidate] - times) <= EXACT_STAMP_S
+        result[own] = poses[candidate[own]]
+    return result
+
+
+def relation_errors(
+    stamps: FloatArray, poses: FloatArray, match: RelationMatch
+) -> tuple[FloatArray, FloatArray]:
+    """Translation (m) and absolute rotation (rad) errors δ_ij ⊖ δ*_ij over matched relations,
+    δ_ij the trajectory's motion from time t1 to t2 in t1's frame, δ*_ij the relation's."""
+    if len(match.deltas) == 0:
+        return np.zeros(0), np.zeros(0)
+    estimated = relative(
+        poses_at_stamps(stamps, poses, match.first), poses_at_stamps(stamps, poses, match.second)
+    )
+    error = relative(match.deltas, estimated)
+    return np.hypot(error[:, 0], error[:, 1]), np.abs(wrap_angle(error[:, 2]))
