@@ -8,6 +8,7 @@ from typing import TYPE_CHECKING, Annotated
 
 import typer
 from rich.console import Console
+from rich.markup import escape
 
 from roverscan import __version__
 from roverscan.config.rover import RoverConfig
@@ -32,10 +33,12 @@ def worlds() -> None:
     """List the built-in simulated worlds."""
     from roverscan.sim.world import builtin_world_names, load_world
 
-    for name in builtin_world_names():
+    names = builtin_world_names()
+    width = max(len(name) for name in names)
+    for name in names:
         world = load_world(name)
         sizes = ", ".join(str(len(t.rovers)) for t in world.teams)
-        typer.echo(f"{name:16s} {world.description}  (routes for {sizes} rover(s))")
+        typer.echo(f"{name:{width}s}  {world.description}  (routes for {sizes} rover(s))")
 
 
 def _team(rovers: int, team_file: Path | None) -> list[RoverConfig]:
@@ -77,6 +80,8 @@ def run_simulation(
     from roverscan.session.writer import SessionWriter
     from roverscan.sim.scenario import simulate_survey
 
+    if out.exists() and not out.is_dir():
+        raise RoverscanError(f"{out}: exists and is not a directory; choose another --out")
     if out.exists() and any(out.iterdir()) and not force:
         raise RoverscanError(f"{out}: already exists and is not empty; choose another --out or pass --force")
     with progress_bars(not quiet) as progress:
@@ -221,7 +226,8 @@ def main() -> None:
     try:
         app()
     except RoverscanError as exc:
-        console.print(f"[bold red]error:[/] {exc}", highlight=False, soft_wrap=True)
+        # The message is plain text: a pattern such as [a-z] in it is not markup.
+        console.print(f"[bold red]error:[/] {escape(str(exc))}", highlight=False, soft_wrap=True)
         sys.exit(2)
 
 

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from collections.abc import Callable, Iterator
-from contextlib import contextmanager
+from contextlib import ExitStack, contextmanager
 
 from rich.console import Console
 from rich.progress import BarColumn, Progress, TaskID, TextColumn, TimeElapsedColumn, TimeRemainingColumn
@@ -29,10 +29,17 @@ def progress_bars(enabled: bool = True, console: Console | None = None) -> Itera
         TimeElapsedColumn(),
         TimeRemainingColumn(),
     )
-    with Progress(*columns, console=console or Console(stderr=True), transient=False) as bars:
+    # The bars start with the first report: a step that fails before it (bad input) leaves its
+    # one-line error alone on the terminal, with no empty bar display before it.
+    with ExitStack() as stack:
         tasks: dict[str, TaskID] = {}
+        bars: Progress | None = None
 
         def report(label: str, fraction: float) -> None:
+            nonlocal bars
+            if bars is None:
+                display = Progress(*columns, console=console or Console(stderr=True), transient=False)
+                bars = stack.enter_context(display)
             if label not in tasks:
                 tasks[label] = bars.add_task(label, total=1.0)
             bars.update(tasks[label], completed=min(max(fraction, 0.0), 1.0))

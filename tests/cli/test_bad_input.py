@@ -83,7 +83,63 @@ def test_existing_session_is_not_overwritten(tmp_path: Path) -> None:
     assert (session / "data.bin").read_bytes() == b"\x00" * 10
 
 
-@pytest.mark.parametrize("command", [[], ["simulate"], ["process"], ["demo"], ["worlds"]])
+def test_simulate_onto_a_file(tmp_path: Path) -> None:
+    target = tmp_path / "notes.txt"
+    target.write_text("keep me")
+    result = roverscan("simulate", "--out", str(target))
+    assert_one_line_error(result, str(target), "not a directory")
+    assert target.read_text() == "keep me"
+
+
+def test_error_before_any_progress_is_alone_on_stderr(tmp_path: Path) -> None:
+    result = roverscan("process", str(tmp_path / "nowhere"), "--out", str(tmp_path / "o"))
+    assert result.returncode == 2
+    assert result.stderr.startswith("error:"), repr(result.stderr)
+    assert result.stderr.count("\n") == 1
+
+
+def test_brackets_in_a_message_are_printed(tmp_path: Path) -> None:
+    result = roverscan("teleop", "--rover", "R1!")
+    assert_one_line_error(result, "'R1!'", "^[a-z][a-z0-9_]{0,31}$")
+
+
+@pytest.mark.parametrize(
+    ("command", "option", "value"),
+    [
+        (["record", "--duration", "1"], "--connect", "rover-1"),
+        (["record", "--duration", "1"], "--mode", "server"),
+        (["teleop", "--rover", "r1"], "--connect", "192.168.1.31:7447"),
+        (["live"], "--listen", "localhost"),
+        (["router"], "--listen", "bogus"),
+        (["sim", "--duration", "1"], "--listen", "bogus"),
+    ],
+)
+def test_bad_zenoh_option(tmp_path: Path, command: list[str], option: str, value: str) -> None:
+    out = tmp_path / "s"
+    extra = ["--out", str(out)] if command[0] == "record" else []
+    result = roverscan(*command, *extra, option, value)
+    assert_one_line_error(result, option, repr(value))
+    assert not out.exists()
+
+
+def test_flash_onto_a_missing_port(tmp_path: Path) -> None:
+    port = tmp_path / "ttyUSB9"
+    result = roverscan("flash", "drive", "--port", str(port))
+    assert_one_line_error(result, str(port), "no such serial port")
+
+
+HELP_COMMANDS = [
+    [],
+    *[[c] for c in ("worlds", "simulate", "process", "demo", "report", "slam", "flash", "agent")],
+    *[[c] for c in ("router", "sim", "record", "teleop", "live", "firmware", "emulate", "keys", "bench")],
+    *[["firmware", c] for c in ("build", "generate", "sim", "info")],
+    ["emulate", "rplidar"],
+    *[["keys", c] for c in ("init", "add-rover", "add-station")],
+    ["bench", "slam"],
+]
+
+
+@pytest.mark.parametrize("command", HELP_COMMANDS)
 def test_help_everywhere(command: list[str]) -> None:
     result = roverscan(*command, "--help")
     assert result.returncode == 0

@@ -54,15 +54,9 @@ def router(
     connect: Annotated[list[str], typer.Option("--connect", help="Another router to mesh with.")] = [],  # noqa: B006
 ) -> None:
     """Run a Zenoh router for a team (rovers and station connect to it as clients)."""
-    from pydantic import ValidationError
+    from roverscan.transport.session import open_session, option_settings
 
-    from roverscan.transport.session import open_session, router_settings
-
-    try:
-        settings = router_settings(listen, connect)
-    except ValidationError as exc:
-        raise RoverscanError(f"router: {exc.errors()[0]['msg']}") from None
-    session = open_session(settings)
+    session = open_session(option_settings("router", listen, connect))
     typer.echo(f"router listening on {', '.join(listen)}", err=True)
     stop = threading.Event()
     signal.signal(signal.SIGTERM, lambda *_: stop.set())
@@ -123,7 +117,7 @@ def sim(
     listen: Annotated[str, typer.Option("--listen", help="The router's endpoint.")] = "tcp/127.0.0.1:7447",
     seed: Annotated[int, typer.Option("--seed")] = 7,
     duration: Annotated[
-        float, typer.Option("--duration", help="Stop after this many seconds (0: Ctrl-C).")
+        float, typer.Option("--duration", help="Stop after this many seconds (0: Ctrl-C).", min=0.0)
     ] = 0.0,
 ) -> None:
     """Whole rovers without hardware: firmware in simavr, emulated lidars and camera, real agents.
@@ -133,11 +127,11 @@ def sim(
     from roverscan.config.team import default_team
     from roverscan.rover_sim.team import SimulatedTeam
     from roverscan.sim.world import load_world
-    from roverscan.transport.session import open_session, router_settings
+    from roverscan.transport.session import open_session, option_settings
 
     world_model = load_world(world)
     team = default_team(rovers)
-    router_session = open_session(router_settings([listen]))
+    router_session = open_session(option_settings("router", [listen]))
     stop = threading.Event()
     signal.signal(signal.SIGTERM, lambda *_: stop.set())
     signal.signal(signal.SIGINT, lambda *_: stop.set())

@@ -109,5 +109,8 @@ def run_avrdude(command: list[str]) -> None:
         raise RoverscanError("avrdude is not installed: run `make system`")
     result = subprocess.run(command, capture_output=True, text=True, check=False)
     if result.returncode != 0:
-        last = (result.stderr or result.stdout).strip().splitlines()[-1:] or ["no output"]
-        raise RoverscanError(f"avrdude failed on {command[command.index('-P') + 1]}: {last[0]}")
+        lines = [line.strip() for line in (result.stderr or result.stdout).splitlines() if line.strip()]
+        # avrdude ends with "avrdude done.  Thank you." even on failure: name its first error.
+        errors = [line for line in lines if "error" in line.lower()]
+        reason = (errors or lines or ["no output"])[0]
+        raise RoverscanError(f"avrdude failed on {command[command.index('-P') + 1]}: {reason}")

@@ -95,6 +95,8 @@ def flash(
     if dry_run:
         typer.echo(shlex.join(command))
         return
+    if not Path(port).exists():
+        raise RoverscanError(f"{port}: no such serial port (is the board plugged in?)")
     if not force:
         try:
             heartbeat = _read_heartbeat(port, timeout_s=2.5)

@@ -111,15 +111,14 @@ def open_station_session(
 ) -> zenoh.Session:
     """The station's Zenoh session: with credentials (mTLS) when given, else plain TCP."""
     from roverscan.station.secure import load_member_config, open_member_session
-    from roverscan.transport.session import ZenohSettings, open_session
+    from roverscan.transport.session import open_session, option_settings
 
+    settings = option_settings(mode, listen, connect)  # checks the options with credentials too
     if credentials is not None:
         config = load_member_config(credentials, connect=connect, listen=listen)
         config["mode"] = mode
         return open_member_session(config)
-    return open_session(
-        ZenohSettings.model_validate({"mode": mode, "connect": connect or [], "listen": listen or []})
-    )
+    return open_session(settings)
 
 
 def record(
@@ -135,7 +134,8 @@ def record(
     listen: StationListenOption = None,
     mode: StationModeOption = "peer",
     duration: Annotated[
-        float | None, typer.Option("--duration", help="Stop after this many seconds (default: Ctrl-C).")
+        float | None,
+        typer.Option("--duration", help="Stop after this many seconds (default: Ctrl-C).", min=0.0),
     ] = None,
     flush: Annotated[
         float, typer.Option("--flush", help="Seconds between flushes to disk (data at risk on a crash).")

@@ -20,7 +20,7 @@ import re
 from typing import Annotated, Literal
 
 import zenoh
-from pydantic import Field, field_validator
+from pydantic import Field, ValidationError, field_validator
 
 from roverscan.config.rover import Strict
 from roverscan.errors import RoverscanError
@@ -62,6 +62,21 @@ def router_settings(listen: list[str] | None = None, connect: list[str] | None =
     """A router listening on ``listen`` (default: every interface, port 7447), maybe meshed with others."""
     default_listen = [f"tcp/0.0.0.0:{DEFAULT_PORT}"]
     return ZenohSettings(mode="router", listen=listen or default_listen, connect=connect or [])
+
+
+def option_settings(
+    mode: str, listen: list[str] | None = None, connect: list[str] | None = None
+) -> ZenohSettings:
+    """Settings from command-line options; a bad value is one line naming the option and the value."""
+    try:
+        return ZenohSettings.model_validate({"mode": mode, "listen": listen or [], "connect": connect or []})
+    except ValidationError as exc:
+        error = exc.errors()[0]
+        option = f"--{error['loc'][0]}" if error["loc"] else "zenoh"
+        message = str(error["msg"]).removeprefix("Value error, ")
+        if error["type"] == "literal_error":
+            message = f"{error['input']!r}: {message}"
+        raise RoverscanError(f"{option}: {message}") from None
 
 
 def zenoh_config(settings: ZenohSettings) -> zenoh.Config:
