@@ -130,6 +130,20 @@ def _print_summary(report: dict[str, object], out: Path) -> None:
         ate_text = f", ATE RMSE {ate * 100:.1f} cm" if ate is not None else ""
         out_console.print(f"rover {r['id']}: {r['scans']} scans, {r['distance_m']:.1f} m{ate_text}")
     out_console.print(f"total processing time {report['timings_s']['total']:.1f} s")  # type: ignore[index]
+    warnings = [str(w) for w in report.get("warnings") or []]  # type: ignore[attr-defined]
+    if warnings:
+        first = escape(warnings[0])
+        out_console.print(
+            f"{len(warnings)} warning(s) in {out / 'report.json'}, the first: {first}", soft_wrap=True
+        )
+
+
+def _check_mapped(report: dict[str, object], session: Path) -> None:
+    """A run that mapped no rover produced nothing but its report: an error, with the reasons."""
+    if report["rovers"]:
+        return
+    why = "; ".join(str(w) for w in report.get("warnings") or []) or "no rover in the session"  # type: ignore[attr-defined]
+    raise RoverscanError(f"{session}: nothing mapped ({why})")
 
 
 @app.command()
@@ -166,6 +180,7 @@ def process(
             surface_filter=surface_filter,
             progress=progress,
         )
+    _check_mapped(report, session)
     _print_summary(report, out)
 
 

@@ -144,3 +144,22 @@ def test_help_everywhere(command: list[str]) -> None:
     result = roverscan(*command, "--help")
     assert result.returncode == 0
     assert "Usage" in result.stdout
+
+
+def _session(path: Path, rovers: list[str]) -> Path:
+    from roverscan.config.rover import RoverConfig
+    from roverscan.session.writer import SessionWriter
+
+    with SessionWriter(path, start_time=1.7e9, tool="test") as writer:
+        for rover_id in rovers:
+            writer.add_rover(RoverConfig(id=rover_id))
+    return path
+
+
+@pytest.mark.parametrize("rovers", [[], ["r1"]], ids=["no rover", "a rover without scans"])
+def test_session_with_nothing_to_map(tmp_path: Path, rovers: list[str]) -> None:
+    session = _session(tmp_path / "s", rovers)
+    result = roverscan("process", str(session), "--out", str(tmp_path / "o"))
+    assert_one_line_error(
+        result, str(session), "nothing mapped", *(f"{r}: no horizontal scans" for r in rovers)
+    )
