@@ -163,3 +163,23 @@ def test_session_with_nothing_to_map(tmp_path: Path, rovers: list[str]) -> None:
     assert_one_line_error(
         result, str(session), "nothing mapped", *(f"{r}: no horizontal scans" for r in rovers)
     )
+
+
+def test_output_directory_that_cannot_be_made(tmp_path: Path) -> None:
+    session = _session(tmp_path / "s", ["r1"])
+    (tmp_path / "notes.txt").write_text("keep me")
+    out = tmp_path / "notes.txt" / "products"
+    result = roverscan("process", str(session), "--out", str(out))
+    assert_one_line_error(result, str(out), "cannot create the output directory")
+    assert (tmp_path / "notes.txt").read_text() == "keep me"
+
+
+UNWRITABLE = Path("/sys/kernel")  # refused even to root
+
+
+@pytest.mark.skipif(not UNWRITABLE.is_dir(), reason="needs Linux sysfs")
+def test_output_directory_that_cannot_be_written(tmp_path: Path) -> None:
+    session = _session(tmp_path / "s", ["r1"])
+    for command in (["process", str(session)], ["demo", "--world", str(FIXTURES / "short-corridor.toml")]):
+        result = roverscan(*command, "--out", str(UNWRITABLE))
+        assert_one_line_error(result, str(UNWRITABLE), "cannot write into the output directory")

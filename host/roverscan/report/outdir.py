@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import tempfile
 from pathlib import Path
 
 from roverscan.errors import RoverscanError
@@ -22,6 +23,15 @@ def previous_products(out_dir: Path) -> tuple[str | None, list[str]]:
         return None, []
 
 
+def _check_writable(out_dir: Path) -> None:
+    """Fail now, not after the processing, when files cannot be created in ``out_dir``."""
+    try:
+        with tempfile.TemporaryFile(dir=out_dir):
+            pass
+    except OSError as exc:
+        raise RoverscanError(f"{out_dir}: cannot write into the output directory: {exc.strerror}") from None
+
+
 def prepare_output_dir(out_dir: Path, session_dir: Path, *, force: bool) -> None:
     """Create ``out_dir``, or check it may be written.
 
@@ -32,8 +42,12 @@ def prepare_output_dir(out_dir: Path, session_dir: Path, *, force: bool) -> None
     if out_dir.exists() and not out_dir.is_dir():
         raise RoverscanError(f"{out_dir}: exists and is not a directory")
     if not out_dir.exists():
-        out_dir.mkdir(parents=True)
+        try:
+            out_dir.mkdir(parents=True)
+        except OSError as exc:
+            raise RoverscanError(f"{out_dir}: cannot create the output directory: {exc.strerror}") from None
         return
+    _check_writable(out_dir)
     if force:
         return
     entries = {p.name for p in out_dir.iterdir()}
