@@ -8,7 +8,7 @@
  * uwb:   two Nanos, each with a DW1000 behaviour model on its SPI bus, in the same simulated air at
  *        a distance D: PATH is the first board's serial device, the peer's is --peer-link.
  * --speed F paces simulated time to F x real time (1 = real time, 0 = as fast as possible).
- * stdin takes control lines: "load LEFT_MPS RIGHT_MPS", "distance METRES", "quit".
+ * stdin takes control lines: "load LEFT_MPS RIGHT_MPS", "distance METRES", "quit"; its end quits too.
  * On exit a JSON summary line goes to stdout. */
 #define _GNU_SOURCE
 #include <errno.h>
@@ -99,13 +99,15 @@ static void pace(double sim_s, double speed, double wall_start)
     }
 }
 
-/* Control lines on stdin; returns 0 when "quit" was read. */
+/* Control lines on stdin; returns 0 when "quit" was read or stdin reached its end (the process
+ * that started the harness is gone: a harness left running would hold its pty and a core). */
 static int read_control(drive_model_t *drive, air_t *air)
 {
     static char line[256];
     static size_t used;
     char chunk[128];
     ssize_t n = read(STDIN_FILENO, chunk, sizeof(chunk));
+    if (n == 0) return 0;
     for (ssize_t i = 0; i < n; ++i) {
         if (chunk[i] != '\n') {
             if (used < sizeof(line) - 1) line[used++] = chunk[i];

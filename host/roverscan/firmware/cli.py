@@ -2,7 +2,8 @@
 
 from __future__ import annotations
 
-import time
+import signal
+import threading
 from pathlib import Path
 
 import typer
@@ -52,12 +53,15 @@ def sim(
     sketch_for(target)
     if distance_m < 0.0:
         raise RoverscanError(f"--distance-m must be >= 0, got {distance_m}")
+    # SIGTERM stops the harness as Ctrl-C does (left running, it would hold the pty and a core).
+    stop = threading.Event()
+    signal.signal(signal.SIGTERM, lambda *_: stop.set())
     board = SimulatedBoard(target, link, trace, speed, peer_link=peer_link, distance_m=distance_m).start()
     where = f"{link} and {board.peer_link}" if target == "uwb" else str(link)
     typer.echo(f"simulated {target} board(s) on {where} (Ctrl-C to stop)")
     try:
-        while board.process.poll() is None:
-            time.sleep(0.2)
+        while board.process.poll() is None and not stop.wait(0.2):
+            pass
     except KeyboardInterrupt:
         pass
     typer.echo(str(board.stop()))
