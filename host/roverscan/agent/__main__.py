@@ -1,7 +1,8 @@
 """``python -m roverscan.agent --config rover.toml [--agent agent.toml] [--check]``: the agent alone.
 
 The same command as ``roverscan agent``, without importing the rest of the command line (SLAM,
-numba, processing): on the Pi the agent process then holds about 60 MB instead of over 200 MB.
+numba, processing): the agent process then holds about 124 MB at full rates instead of 285 MB
+(docs/agent.md).
 The systemd unit and ``roverscan sim`` start the agent this way.
 """
 

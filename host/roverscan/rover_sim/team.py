@@ -14,12 +14,15 @@ the same frames, from the simulator's DW1000 channel model).
 
 from __future__ import annotations
 
+import ctypes
 import math
+import signal
 import subprocess
 import sys
 import tempfile
 import threading
 import time
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -159,8 +162,25 @@ def write_agent_files(
     return rover_file, agent_file
 
 
+def _terminate_with_parent() -> Callable[[], None] | None:
+    """A child's pre-exec step asking Linux to send it SIGTERM when its parent dies (None elsewhere)."""
+    if not sys.platform.startswith("linux"):
+        return None
+    prctl = ctypes.CDLL(None, use_errno=True).prctl  # looked up before the fork
+    pr_set_pdeathsig = 1
+
+    def arm() -> None:
+        prctl(pr_set_pdeathsig, int(signal.SIGTERM), 0, 0, 0)
+
+    return arm
+
+
 def start_agent(rover_file: Path, agent_file: Path, log: Path) -> subprocess.Popen[bytes]:
-    """``roverscan agent`` as its own process (``python -m roverscan.agent``, as the systemd unit runs it)."""
+    """``roverscan agent`` as its own process (``python -m roverscan.agent``, as the systemd unit runs it).
+
+    The agent stops when the process that started it dies, even by SIGKILL: it would otherwise
+    run on, retrying devices that went with it.
+    """
     command = [
         sys.executable,
         "-m",
@@ -170,7 +190,9 @@ def start_agent(rover_file: Path, agent_file: Path, log: Path) -> subprocess.Pop
         "--agent",
         str(agent_file),
     ]
-    return subprocess.Popen(command, stdout=log.open("wb"), stderr=subprocess.STDOUT)
+    return subprocess.Popen(
+        command, stdout=log.open("wb"), stderr=subprocess.STDOUT, preexec_fn=_terminate_with_parent()
+    )
 
 
 class SimulatedTeam:
