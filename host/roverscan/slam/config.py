@@ -162,6 +162,45 @@ class SlamConfig(BaseModel):
     use_odometry_prior: bool = Field(
         default=True, description="Add the odometry increment as a prior term to the normal equations."
     )
+    prediction_search_m: NonNegative | None = Field(
+        default=None,
+        description="Half width (m) of a correlative search on the coarsest map level around the "
+        "prediction before Gauss-Newton (None: off): the matching starts from its best pose.",
+    )
+    prediction_search_rad: NonNegative = Field(
+        default=0.1, description="Half width (rad) of that search in heading."
+    )
+    prediction_search_step_rad: Positive = Field(default=0.0175, description="Its heading step (rad).")
+    prediction_search_below: Positive | None = Field(
+        default=None,
+        description="Search only to recover a poor match: when the matched scan's weighted mean "
+        "occupancy on the finest level is below this share of the median of the last 20 scans', "
+        "the search runs and the matching is made again from its best pose, kept if it reads more "
+        "(None: search before every match).",
+    )
+    adaptive_odometry_noise: bool = Field(
+        default=False,
+        description="Scale the odometry prior's covariance by κ² estimated online from the "
+        "normalised innovation of the recent matches (median over odometry_noise_window scans, "
+        "κ² ≥ 1: never trusted more than configured).",
+    )
+    odometry_noise_min_scale: Positive = Field(
+        default=2.5,
+        description="An estimated κ² below this counts as 1: odometry that fits its model is left "
+        "as trusted as it was.",
+    )
+    odometry_noise_window: Annotated[int, Field(ge=5)] = Field(
+        default=50, description="Scans whose innovations estimate the odometry prior's κ²."
+    )
+    odometry_noise_max_scale: Positive = Field(
+        default=400.0, description="Largest κ² (σ × 20) the odometry prior's covariance may take."
+    )
+    robust_odometry_prior: Positive | None = Field(
+        default=None,
+        description="Cauchy scale c (in σ) of the odometry prior: when the match ends χ² = e'Ωe "
+        "from the prediction, it is made again with the prior's information × 1/(1 + χ²/c²) "
+        "(None: the prior is trusted whatever the scan says).",
+    )
     odometry_sigma_translation_per_m: NonNegative = Field(
         default=0.05, description="Translation σ per metre driven (along and across)."
     )

@@ -100,6 +100,22 @@ SICK_LOG_CONFIG = SlamConfig(
     # 0.180–0.181°, loops 0.0323–0.0324 → 0.0308–0.0322 m (docs/slam.md, "Throughput round 7").
     map_keyframe_spacing_m=1.5,
     loop_retry_distance_m=2.0,
+    # Real wheel odometry is not the synthetic model: the shared logs' own ODOM streams err by
+    # 10–24° in turns on the spot (ACES) and 1.6° per 5 cm step (Freiburg 079), beyond the
+    # Gauss-Newton match's reach and far beyond the prior's σ. Three guards, idle while the
+    # odometry fits its model (the shared logs with synthetic odometry: ACES the same poses,
+    # Freiburg 079 0.176 → 0.178°): the prior's covariance × κ², κ² estimated from the matches'
+    # innovations (median of 50, applied from 2.5); a match reading < 0.8 × the recent median
+    # occupancy is made again from a correlative search (±0.4 m, ±0.6 rad around the prediction,
+    # coarsest level) with a Cauchy prior (c = 3σ), kept if it reads 20 % more. With the logs' own
+    # odometry, consecutive / loop errors ACES 0.0817 m, 1.43°, 0.32 m → 0.0655 m, 0.59°, 0.062 m;
+    # Freiburg 079 0.0484 m, 1.35°, 0.059 m → 0.0339 m, 0.69°, 0.050 m (docs/slam.md,
+    # "Generalisation").
+    adaptive_odometry_noise=True,
+    prediction_search_m=0.4,
+    prediction_search_rad=0.6,
+    prediction_search_below=0.8,
+    robust_odometry_prior=3.0,
 )
 
 

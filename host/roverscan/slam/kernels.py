@@ -101,6 +101,48 @@ def _hessian(
     return squared
 
 
+def _pose_scores(
+    probability: NDArray[np.float32],
+    origin_x: float,
+    origin_y: float,
+    resolution: float,
+    points: FloatArray,
+    weights: FloatArray,
+    poses: FloatArray,
+    scores: FloatArray,
+) -> None:
+    """Σ w·M (eq. 1, bilinear) of the returns ``points`` placed at each of ``poses`` (K, 3) into
+    ``scores`` (K,): the correlative search's reading of a map level. Outside the grid reads 0.5."""
+    rows, cols = probability.shape
+    for k in range(poses.shape[0]):
+        x = poses[k, 0]
+        y = poses[k, 1]
+        c = math.cos(poses[k, 2])
+        s = math.sin(poses[k, 2])
+        total = 0.0
+        for i in range(points.shape[0]):
+            sx = points[i, 0]
+            sy = points[i, 1]
+            u = (x + c * sx - s * sy - origin_x) / resolution - 0.5
+            v = (y + s * sx + c * sy - origin_y) / resolution - 0.5
+            c0 = math.floor(u)
+            r0 = math.floor(v)
+            m = 0.5
+            if c0 >= 0 and r0 >= 0 and c0 < cols - 1 and r0 < rows - 1:
+                ci = int(c0)
+                ri = int(r0)
+                fu = u - c0
+                fv = v - r0
+                p00 = probability[ri, ci]
+                p01 = probability[ri, ci + 1]
+                p10 = probability[ri + 1, ci]
+                p11 = probability[ri + 1, ci + 1]
+                lower = p00 + fu * (p01 - p00)
+                m = lower + fv * (p10 + fu * (p11 - p10) - lower)
+            total += weights[i] * m
+        scores[k] = total
+
+
 def _wrap(angle: float) -> float:
     return (angle + math.pi) % (2.0 * math.pi) - math.pi
 
@@ -1200,6 +1242,7 @@ def _correlation_peaks(
 if AVAILABLE:
     # Compiled in dependency order: the level loop calls the compiled Hessian and wrap.
     _hessian = njit(cache=True, nogil=True)(_hessian)
+    _pose_scores = njit(cache=True, nogil=True)(_pose_scores)
     _wrap = njit(cache=True, nogil=True)(_wrap)
     _gauss_newton_level = njit(cache=True, nogil=True)(_gauss_newton_level)
     _match_levels = njit(cache=True, nogil=True)(_match_levels)
@@ -1226,6 +1269,7 @@ if AVAILABLE:
     _cell_correlation = njit(cache=True, nogil=True)(_cell_correlation)
     _correlation_peaks = njit(cache=True, nogil=True)(_correlation_peaks)
 hessian_kernel = _hessian
+pose_scores = _pose_scores
 update_cells = _update_cells
 max_pool = _max_pool
 observed_log_odds = _observed_log_odds

@@ -348,24 +348,198 @@ def match_with_prior(
     prior_information: FloatArray | None,
     config: SlamConfig,
     start: FloatArray | None = None,
+    search: bool | None = None,
+    robust: bool | None = None,
 ) -> MatchResult:
     """Scan-to-map matching from the prediction (or from ``start``), with the odometry prior at
-    the prediction when it has information (Hector eq. 4–11), far returns down-weighted."""
-    return match_scan(
-        levels,
-        points,
-        predicted if start is None else start,
-        predicted if prior_information is not None else None,
-        prior_information,
-        residual_sigma(scan, config),
-        config.iterations_per_level,
-        config.iterations_finest,
-        config.convergence_m,
-        config.convergence_rad,
-        config.max_step_m,
-        config.max_step_rad,
-        range_weights(scan.ranges[scan_points.beam_order], config.range_weight_m),
-    )
+    the prediction when it has information (Hector eq. 4–11), far returns down-weighted. With
+    ``search`` it starts from :func:`prediction_search`'s pose (when ``prediction_search_m`` is
+    set and no ``start`` is given); with ``robust`` a match that ends χ² > c² from the prediction
+    is made again with the prior's information × 1 / (1 + χ²/c²) (``robust_odometry_prior`` c)."""
+    weights = range_weights(scan.ranges[scan_points.beam_order], config.range_weight_m)
+    # By default the prediction search and the robust prior run on every match unless they are
+    # kept for recovering poor matches (prediction_search_below, run_slam's recover_poor_match).
+    if search is None:
+        search = config.prediction_search_below is None
+    if robust is None:
+        robust = config.prediction_search_below is None
+    if search and start is None and config.prediction_search_m is not None and len(levels) > 0:
+        start = prediction_search(levels[-1], points, weights, predicted, config)
+
+    def match(information: FloatArray | None) -> MatchResult:
+        return match_scan(
+            levels,
+            points,
+            predicted if start is None else start,
+            predicted if information is not None else None,
+            information,
+            residual_sigma(scan, config),
+            config.iterations_per_level,
+            config.iterations_finest,
+            config.convergence_m,
+            config.convergence_rad,
+            config.max_step_m,
+            config.max_step_rad,
+            weights,
+        )
+
+    result = match(prior_information)
+    if robust and config.robust_odometry_prior is not None and prior_information is not None:
+        error = result.pose - predicted
+        error[2] = wrap_angle(error[2])
+        chi2 = float(error @ prior_information @ error)
+        if chi2 > config.robust_odometry_prior**2:
+            result = match(prior_information / (1.0 + chi2 / config.robust_odometry_prior**2))
+    return result
+
+
+# The median of a χ² variable with 3 degrees of freedom.
+_CHI2_3_MEDIAN = 2.366
+
+
+class OdometryNoise:
+    """How much noisier the odometry is than the prior's model, from the matches it was given.
+
+    For a match with prior information Ω (as used, already scaled) and scan information I_s that
+    ended e = pose − prediction away from the prediction, the scan-only pose is
+    prediction + I_s⁻¹(I_s + Ω) e (linearised), and its normalised innovation against the
+    prediction is NIS = e'(Ω + Ω I_s⁻¹ Ω) e — χ²(3) if both models are right. κ²·NIS over the last
+    ``window`` matches, its median / 2.366, is the scale κ² of the odometry covariance that would
+    make them consistent (clipped to [1, max_scale])."""
+
+    def __init__(self, window: int, max_scale: float, min_scale: float = 1.0) -> None:
+        self.window = window
+        self.max_scale = max_scale
+        self.min_scale = min_scale
+        self.values: list[float] = []
+        self.estimate = 1.0  # κ² from the recent innovations
+        self.scale2 = 1.0  # the κ² applied: 1 while the estimate is below min_scale
+
+    def observe(self, error: FloatArray, prior_information: FloatArray, scan_information: FloatArray) -> None:
+        nis = innovation_nis(error, prior_information, scan_information)
+        if not np.isfinite(nis):
+            return
+        self.values.append(self.scale2 * nis)
+        if len(self.values) > self.window:
+            del self.values[0]
+        if len(self.values) >= 10:
+            self.estimate = float(np.clip(np.median(self.values) / _CHI2_3_MEDIAN, 1.0, self.max_scale))
+            self.scale2 = self.estimate if self.estimate >= self.min_scale else 1.0
+
+
+def pose_scores(grid: LogOddsGrid, points: FloatArray, weights: FloatArray, poses: FloatArray) -> FloatArray:
+    """Σ w·M of the returns at each candidate pose (K, 3) on one map level (bilinear M)."""
+    if kernels.AVAILABLE:
+        scores = np.empty(len(poses))
+        kernels.pose_scores(
+            grid.probability,
+            float(grid.origin[0]),
+            float(grid.origin[1]),
+            grid.resolution,
+            np.ascontiguousarray(points, dtype=np.float64),
+            np.ascontiguousarray(weights, dtype=np.float64),
+            np.ascontiguousarray(poses, dtype=np.float64),
+            scores,
+        )
+        return scores
+    c, s = np.cos(poses[:, 2]), np.sin(poses[:, 2])
+    xs = c[:, None] * points[None, :, 0] - s[:, None] * points[None, :, 1] + poses[:, :1]
+    ys = s[:, None] * points[None, :, 0] + c[:, None] * points[None, :, 1] + poses[:, 1:2]
+    m, _ = grid.interpolate(np.stack([xs.ravel(), ys.ravel()], axis=-1))
+    return np.asarray(m.reshape(len(poses), len(points)) @ weights, dtype=np.float64)
+
+
+def prediction_search(
+    grid: LogOddsGrid,
+    points: FloatArray,
+    weights: FloatArray | None,
+    predicted: FloatArray,
+    config: SlamConfig,
+) -> FloatArray:
+    """A start for the matching near ``predicted``: on ``grid`` (the coarsest level), the heading
+    within ±prediction_search_rad (steps of prediction_search_step_rad) at which the scan's
+    returns read the highest weighted sum of occupancy, then at the three best headings the shift
+    within ±prediction_search_m (steps of half a cell) that reads the most. The prediction itself
+    unless a candidate reads more: wheel odometry can err by tens of degrees in a turn on the spot,
+    beyond the Gauss-Newton matching's reach."""
+    assert config.prediction_search_m is not None
+    w = np.ones(len(points)) if weights is None else weights
+    count_r = int(np.floor(config.prediction_search_rad / config.prediction_search_step_rad))
+    turns = np.arange(-count_r, count_r + 1) * config.prediction_search_step_rad
+    candidates = np.repeat(np.asarray(predicted, dtype=np.float64)[None, :], len(turns), axis=0)
+    candidates[:, 2] += turns
+    heading_scores = pose_scores(grid, points, w, candidates)
+    best_score, best = float(heading_scores[count_r]), np.array(predicted, dtype=np.float64)
+    step_m = grid.resolution / 2
+    count_t = int(np.floor(config.prediction_search_m / step_m))
+    offsets = np.arange(-count_t, count_t + 1) * step_m
+    dx, dy = np.meshgrid(offsets, offsets, indexing="ij")
+    for h in np.argsort(-heading_scores, kind="stable")[:3]:
+        shifted = np.stack(
+            [predicted[0] + dx.ravel(), predicted[1] + dy.ravel(), np.full(dx.size, candidates[h, 2])],
+            axis=-1,
+        )
+        scores = pose_scores(grid, points, w, shifted)
+        k = int(np.argmax(scores))
+        if scores[k] > best_score + 1e-9:
+            best_score, best = float(scores[k]), shifted[k]
+    return best
+
+
+# A recovered match must read this much more than the poor one to replace it.
+_RECOVERY_GAIN = 1.2
+
+
+def innovation_nis(error: FloatArray, prior_information: FloatArray, scan_information: FloatArray) -> float:
+    """The normalised innovation e'(Ω + Ω I_s⁻¹ Ω) e of a match that ended e = pose − prediction
+    from the prediction, under prior information Ω and scan information I_s: the scan-only pose is
+    prediction + I_s⁻¹(I_s + Ω) e (linearised), and this its χ² against the prediction with the
+    covariance Ω⁻¹ + I_s⁻¹ — χ²(3) when both models hold. I_s's eigenvalues are floored at 1e-6 of
+    its largest (a degenerate scan says nothing along its free direction)."""
+    eigenvalues, vectors = np.linalg.eigh(scan_information)
+    floor = max(float(eigenvalues.max()) * 1e-6, 1e-12)
+    inverse = (vectors / np.maximum(eigenvalues, floor)) @ vectors.T
+    omega = prior_information
+    return float(error @ (omega + omega @ inverse @ omega) @ error)
+
+
+def recover_poor_match(
+    levels: Sequence[LogOddsGrid],
+    scan: LaserScan,
+    scan_points: ScanPoints,
+    points: FloatArray,
+    predicted: FloatArray,
+    prior_information: FloatArray | None,
+    config: SlamConfig,
+    result: MatchResult,
+    recent_scores: list[float],
+) -> MatchResult:
+    """``result``, or the match made again from the prediction search's best pose with the robust
+    prior when ``result`` reads less than ``prediction_search_below`` × the median of the recent
+    scans' weighted mean occupancy on the finest level; the new match is kept if it reads 5 % more.
+    ``recent_scores`` (the last 20) gets the kept match's reading."""
+    assert config.prediction_search_below is not None
+    weights = range_weights(scan.ranges[scan_points.beam_order], config.range_weight_m)
+    w = np.ones(len(points)) if weights is None else weights
+    total = float(w.sum())
+
+    def score(pose: FloatArray) -> float:
+        return float(pose_scores(levels[0], points, w, pose[None, :])[0]) / max(total, 1e-12)
+
+    value = score(result.pose)
+    # The first scans have no history to compare with: their matches are always checked.
+    poor = len(recent_scores) < 10 or value < config.prediction_search_below * float(np.median(recent_scores))
+    if poor:
+        again = match_with_prior(
+            levels, scan, scan_points, points, predicted, prior_information, config, search=True, robust=True
+        )
+        again_value = score(again.pose)
+        if again_value > value * _RECOVERY_GAIN:
+            result, value = again, again_value
+    recent_scores.append(value)
+    if len(recent_scores) > 20:
+        del recent_scores[0]
+    return result
 
 
 def refit_motion(
@@ -497,6 +671,14 @@ def run_slam(
     scan_offsets = np.zeros((count, 3))
     local_map = new_local_point_map(config, float(np.median([s.range_max for s in scans])))
     odometry_scale = new_odometry_scale(config, local_map)
+    match_scores: list[float] = []
+    odometry_noise = (
+        OdometryNoise(
+            config.odometry_noise_window, config.odometry_noise_max_scale, config.odometry_noise_min_scale
+        )
+        if config.adaptive_odometry_noise
+        else None
+    )
 
     for k, scan in enumerate(scans):
         # 1. Prediction: odometry increment (its length calibrated), or constant velocity.
@@ -515,6 +697,8 @@ def run_slam(
             predicted = compose(poses[k - 1], increment)
             if config.use_odometry_prior:
                 prior_information = odometry_information(increment, config)
+                if odometry_noise is not None:
+                    prior_information = prior_information / odometry_noise.scale2
         else:
             predicted = compose(poses[k - 1], exp_twist(body_twist * (stamps[k] - stamps[k - 1])))
 
@@ -524,7 +708,32 @@ def run_slam(
         # 3. Scan-to-map matching with the odometry prior.
         pose = predicted
         if k > 0 and len(points) >= _MIN_POINTS_TO_MATCH:
-            result = match_with_prior(levels, scan, scan_points, points, predicted, prior_information, config)
+            # With the recovery configured, the search and the robust prior are kept for the
+            # matches that need them (a poor match, or odometry that the scan contradicts).
+            recovery = config.prediction_search_m is not None and config.prediction_search_below is not None
+            result = match_with_prior(
+                levels,
+                scan,
+                scan_points,
+                points,
+                predicted,
+                prior_information,
+                config,
+                search=not recovery,
+                robust=not recovery,
+            )
+            if recovery:
+                result = recover_poor_match(
+                    levels,
+                    scan,
+                    scan_points,
+                    points,
+                    predicted,
+                    prior_information,
+                    config,
+                    result,
+                    match_scores,
+                )
             twist = refit_motion(
                 poses[k - 1], result.pose, stamps[k] - stamps[k - 1], body_twist, scan.time_offsets, config
             )
@@ -533,8 +742,21 @@ def run_slam(
                 # (the odometry de-skew of fast turns and of the first scans is kept as it is).
                 scan_points, points = deskewed_returns(scan, mount, config, track, twist, True, scan_points)
                 result = match_with_prior(
-                    levels[:1], scan, scan_points, points, predicted, prior_information, config, result.pose
+                    levels[:1],
+                    scan,
+                    scan_points,
+                    points,
+                    predicted,
+                    prior_information,
+                    config,
+                    result.pose,
+                    robust=not recovery,
                 )
+            if odometry_noise is not None and prior_information is not None:
+                error = result.pose - predicted
+                error[2] = wrap_angle(error[2])
+                information = result.scan_hessian / residual_sigma(scan, config) ** 2
+                odometry_noise.observe(error, prior_information, information)
             # 4. Degeneracy of the scan's own information.
             min_information[k], degeneracy[k] = translation_constraint(result.scan_hessian)
             pose = refine_and_remember(
