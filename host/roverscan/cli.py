@@ -219,10 +219,26 @@ app.command("agent")(agent)
 app.command("router")(router)
 app.command("sim")(sim)
 app.add_typer(emulate_app, name="emulate")
-from roverscan.slam.cli import bench_app, slam  # noqa: E402
+try:
+    from roverscan.slam.cli import bench_app, slam
+except ModuleNotFoundError as missing:
+    # A rover's install (the 'agent' extra) has no SLAM packages (numba, scipy): every other
+    # command still runs there, and these two say what is missing.
+    _missing = missing
 
-app.command("slam")(slam)
-app.add_typer(bench_app, name="bench")
+    def _unavailable() -> None:
+        raise _missing
+
+    unavailable = {
+        "add_help_option": False,
+        "context_settings": {"ignore_unknown_options": True, "allow_extra_args": True},
+    }
+    help_text = f"(needs the laptop's packages: {missing.name} is not installed)"
+    app.command("slam", help=help_text, **unavailable)(_unavailable)  # type: ignore[arg-type]
+    app.command("bench", help=help_text, **unavailable)(_unavailable)  # type: ignore[arg-type]
+else:
+    app.command("slam")(slam)
+    app.add_typer(bench_app, name="bench")
 
 from roverscan.station.cli import keys_app, live, record, teleop  # noqa: E402
 
@@ -243,6 +259,16 @@ def main() -> None:
     except RoverscanError as exc:
         # The message is plain text: a pattern such as [a-z] in it is not markup.
         console.print(f"[bold red]error:[/] {escape(str(exc))}", highlight=False, soft_wrap=True)
+        sys.exit(2)
+    except ModuleNotFoundError as exc:
+        if exc.name is None or exc.name.split(".")[0] == "roverscan":
+            raise
+        # On a rover installed with the 'agent' extra only: processing needs the laptop's packages.
+        message = (
+            f"{exc.name} is not installed: this command needs the laptop's packages "
+            "(pip install -e '.[host]')"
+        )
+        console.print(f"[bold red]error:[/] {escape(message)}", highlight=False, soft_wrap=True)
         sys.exit(2)
 
 

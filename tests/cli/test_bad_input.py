@@ -1,6 +1,7 @@
 """Bad input on the command line: one line naming the file and the problem, exit code 2, and
 nothing existing overwritten."""
 
+import os
 import subprocess
 import sys
 from pathlib import Path
@@ -8,6 +9,7 @@ from pathlib import Path
 import pytest
 
 FIXTURES = Path(__file__).resolve().parents[1] / "fixtures"
+HARDWARE = Path(__file__).resolve().parents[2] / "hardware"
 
 
 def roverscan(*args: str) -> subprocess.CompletedProcess[str]:
@@ -183,3 +185,34 @@ def test_output_directory_that_cannot_be_written(tmp_path: Path) -> None:
     for command in (["process", str(session)], ["demo", "--world", str(FIXTURES / "short-corridor.toml")]):
         result = roverscan(*command, "--out", str(UNWRITABLE))
         assert_one_line_error(result, str(UNWRITABLE), "cannot write into the output directory")
+
+
+BLOCK_LAPTOP_PACKAGES = """
+import sys
+LAPTOP = {"scipy", "numba", "open3d", "matplotlib", "laspy", "pye57", "ifcopenshell", "foxglove"}
+class Block:
+    def find_spec(self, name, path=None, target=None):
+        if name.split(".")[0] in LAPTOP:
+            raise ModuleNotFoundError(f"No module named {name!r}", name=name)
+sys.meta_path.insert(0, Block())
+"""
+
+
+def test_rover_install_without_the_laptop_packages(tmp_path: Path) -> None:
+    """On a Pi installed with the 'agent' extra the rover's commands run; processing says what is missing."""
+    (tmp_path / "sitecustomize.py").write_text(BLOCK_LAPTOP_PACKAGES)
+    env = {**os.environ, "PYTHONPATH": str(tmp_path)}
+
+    def run(*args: str) -> subprocess.CompletedProcess[str]:
+        command = [sys.executable, "-m", "roverscan.cli", *args]
+        return subprocess.run(command, capture_output=True, text=True, timeout=120, env=env)
+
+    check = run("agent", "--config", str(HARDWARE / "rover.toml"), "--check")
+    assert check.returncode == 1, check.stderr  # no device here: each one reported MISSING
+    assert "MISSING" in check.stdout
+    dry_run = run("flash", "drive", "--port", "/dev/ttyUSB0", "--dry-run")
+    assert dry_run.returncode == 0, dry_run.stderr
+    assert run("--help").returncode == 0
+    assert_one_line_error(
+        run("slam", "log.gz", "--out", str(tmp_path / "t.tum")), "is not installed", "[host]"
+    )
