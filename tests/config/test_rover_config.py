@@ -73,6 +73,28 @@ def test_malformed_toml_and_missing_file(tmp_path: Path) -> None:
         load_rover_config(tmp_path / "absent.toml")
 
 
+def test_a_directory_or_a_binary_file_instead_of_toml(tmp_path: Path) -> None:
+    with pytest.raises(RoverscanError) as info:
+        load_rover_config(tmp_path)
+    assert str(info.value) == f"{tmp_path}: is a directory, not a TOML file"
+    binary = tmp_path / "r1.mcap"
+    binary.write_bytes(b"\x89MCAP0\r\n\xff\xfe")
+    with pytest.raises(RoverscanError) as info:
+        load_rover_config(binary)
+    assert str(info.value) == f"{binary}: not a text file (expected TOML)"
+
+
+def test_a_check_of_ours_reads_without_pydantic_prefix(tmp_path: Path) -> None:
+    from roverscan.sim.world import load_world
+
+    text = (Path(__file__).resolve().parents[1] / "fixtures" / "short-corridor.toml").read_text()
+    path = tmp_path / "my-floor.toml"
+    path.write_text(text.replace("sill_m = 0.9, head_m = 2.1", "sill_m = 0.9, head_m = 0.5", 1))
+    with pytest.raises(RoverscanError) as info:
+        load_world(str(path))
+    assert str(info.value) == f"{path}: walls.0.openings.0: head_m must be above sill_m"
+
+
 def test_team_with_duplicate_addresses_is_refused(tmp_path: Path) -> None:
     (tmp_path / "rover.toml").write_text("")
     (tmp_path / "team.toml").write_text(

@@ -20,7 +20,8 @@ def describe_validation_error(source: str, error: ValidationError) -> str:
     first = problems[0]
     where = ".".join(str(p) for p in first["loc"]) or "(top level)"
     more = f" (and {len(problems) - 1} more problem(s))" if len(problems) > 1 else ""
-    return f"{source}: {where}: {first['msg']}{more}"
+    message = str(first["msg"]).removeprefix("Value error, ")  # pydantic's prefix for a check of ours
+    return f"{source}: {where}: {message}{more}"
 
 
 def read_toml(path: Path) -> dict[str, Any]:
@@ -29,8 +30,12 @@ def read_toml(path: Path) -> dict[str, Any]:
         text = path.read_text(encoding="utf-8")
     except FileNotFoundError:
         raise RoverscanError(f"{path}: file not found") from None
-    except (OSError, UnicodeDecodeError) as exc:
-        raise RoverscanError(f"{path}: cannot read: {exc}") from None
+    except IsADirectoryError:
+        raise RoverscanError(f"{path}: is a directory, not a TOML file") from None
+    except UnicodeDecodeError:
+        raise RoverscanError(f"{path}: not a text file (expected TOML)") from None
+    except OSError as exc:
+        raise RoverscanError(f"{path}: cannot read: {exc.strerror or exc}") from None
     try:
         return tomllib.loads(text)
     except tomllib.TOMLDecodeError as exc:
