@@ -55,7 +55,9 @@ def _team(rovers: int, team_file: Path | None) -> list[RoverConfig]:
 
 WorldOption = Annotated[str, typer.Option("--world", "-w", help="Built-in world name or a world .toml file.")]
 RoversOption = Annotated[int, typer.Option("--rovers", "-n", help="Number of rovers in the team.")]
-SeedOption = Annotated[int, typer.Option("--seed", help="Random seed: the same seed gives the same survey.")]
+SeedOption = Annotated[
+    int, typer.Option("--seed", help="Random seed: the same seed gives the same survey.", min=0)
+]
 TeamOption = Annotated[
     Path | None, typer.Option("--team", help="Team file (default: the built-in team, as hardware/team.toml).")
 ]

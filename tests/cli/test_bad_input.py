@@ -216,3 +216,13 @@ def test_rover_install_without_the_laptop_packages(tmp_path: Path) -> None:
     assert_one_line_error(
         run("slam", "log.gz", "--out", str(tmp_path / "t.tum")), "is not installed", "[host]"
     )
+
+
+@pytest.mark.parametrize(
+    "command", [["simulate", "--out", "s"], ["sim"], ["emulate", "rplidar", "--link", "l"]]
+)
+def test_negative_seed_is_a_usage_error(tmp_path: Path, command: list[str]) -> None:
+    result = roverscan(*command, "--seed", "-1")
+    assert result.returncode == 2, result.stderr
+    assert "Invalid value for '--seed'" in result.stderr
+    assert "Traceback" not in result.stderr

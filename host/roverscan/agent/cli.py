@@ -72,7 +72,7 @@ def emulate_rplidar(
     ],
     world: Annotated[str, typer.Option("--world", "-w", help="World the lidar scans.")] = "corridor",
     kind: Annotated[str, typer.Option("--kind", help="horizontal or vertical mounting.")] = "horizontal",
-    seed: Annotated[int, typer.Option("--seed")] = 7,
+    seed: Annotated[int, typer.Option("--seed", help="Random seed of the route and the noise.", min=0)] = 7,
 ) -> None:
     """An RPLidar A1 on a pty, scanning a world from a rover driving its route (looped)."""
     import numpy as np
@@ -115,7 +115,7 @@ def sim(
     ] = "corridor",
     rovers: Annotated[int, typer.Option("--rovers", "-n", help="Number of rovers.")] = 1,
     listen: Annotated[str, typer.Option("--listen", help="The router's endpoint.")] = "tcp/127.0.0.1:7447",
-    seed: Annotated[int, typer.Option("--seed")] = 7,
+    seed: Annotated[int, typer.Option("--seed", help="Random seed of the rovers' devices.", min=0)] = 7,
     duration: Annotated[
         float, typer.Option("--duration", help="Stop after this many seconds (0: Ctrl-C).", min=0.0)
     ] = 0.0,
