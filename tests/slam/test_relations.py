@@ -183,3 +183,16 @@ def test_bench_slam_without_a_reference_says_what_to_give(tmp_path: Path) -> Non
     )
     assert result.exit_code != 0 and "Traceback" not in result.output
     assert "none of the 1 relations" in said(result)
+
+
+def test_a_log_without_odom_lines_takes_the_laser_lines_odometry(tmp_path: Path) -> None:
+    log, stamps, poses = moving_log(tmp_path / "m.log")
+    carmen = read_carmen(log)
+    assert len(carmen.odometry) == len(stamps)
+    np.testing.assert_allclose([o.stamp for o in carmen.odometry], stamps)
+    np.testing.assert_allclose([(o.x, o.y, o.yaw) for o in carmen.odometry], poses)
+    # With an ODOM stream that stream is the odometry.
+    text = log.read_text() + "ODOM 5.0 6.0 0.1 0 0 0 1000.500000 host 1000.500000\n"
+    log.write_text(text)
+    odometry = read_carmen(log).odometry
+    assert len(odometry) == 1 and odometry[0].x == 5.0

@@ -11,8 +11,9 @@ Line formats (CARMEN logger):
 - ``ODOM x y θ tv rv accel ipc_timestamp ipc_hostname logger_timestamp``.
 
 Other message types are ignored. A line that cannot be read is counted, skipped and reported
-once with a warning. Times are the ``ipc_timestamp``. The logs store no per-beam times (a SICK
-sweep lasts ~13 ms), so ``time_offsets`` are zero.
+once with a warning. Without ``ODOM`` lines the odometry is the odometry pose of the laser lines
+(``odom_x odom_y odom_θ`` / ``robot_x robot_y robot_θ``). Times are the ``ipc_timestamp``. The
+logs store no per-beam times (a SICK sweep lasts ~13 ms), so ``time_offsets`` are zero.
 """
 
 from __future__ import annotations
@@ -60,7 +61,8 @@ def _flaser_angles(n: int) -> FloatArray:
     return -math.pi / 2 + step / 2 + step * np.arange(n, dtype=np.float64)
 
 
-RawScan = tuple[float, FloatArray, FloatArray, tuple[float, float, float], str]
+# stamp, beam angles, ranges, stored pose, stamp text, the robot's odometry pose on the same line
+RawScan = tuple[float, FloatArray, FloatArray, tuple[float, float, float], str, tuple[float, float, float]]
 
 
 def _parse_flaser(fields: list[str]) -> RawScan:
@@ -70,8 +72,9 @@ def _parse_flaser(fields: list[str]) -> RawScan:
     ranges = np.array(fields[2 : 2 + n], dtype=np.float64)
     tail = fields[2 + n :]
     pose = (float(tail[0]), float(tail[1]), float(tail[2]))
+    odometry = (float(tail[3]), float(tail[4]), float(tail[5]))
     stamp = float(tail[6])
-    return stamp, _flaser_angles(n), ranges, pose, tail[6]
+    return stamp, _flaser_angles(n), ranges, pose, tail[6], odometry
 
 
 def _parse_robotlaser(fields: list[str]) -> RawScan:
@@ -85,9 +88,11 @@ def _parse_robotlaser(fields: list[str]) -> RawScan:
     if len(tail) < 14:
         raise ValueError("ROBOTLASER1 line too short")
     pose = (float(tail[0]), float(tail[1]), float(tail[2]))
+    odometry = (float(tail[3]), float(tail[4]), float(tail[5]))
     stamp = float(tail[11])
     step = resolution if resolution > 0 else (fov / max(n - 1, 1))
-    return stamp, start_angle + step * np.arange(n, dtype=np.float64), ranges, pose, tail[11]
+    angles = start_angle + step * np.arange(n, dtype=np.float64)
+    return stamp, angles, ranges, pose, tail[11], odometry
 
 
 def _parse_odom(fields: list[str]) -> Odometry:
@@ -145,7 +150,7 @@ def read_carmen(path: str | Path) -> CarmenLog:
     no_return = _detect_no_return([raw[2] for raw in raw_scans])
     scans = []
     repaired = 0
-    for stamp, angles, ranges, _, _ in raw_scans:
+    for stamp, angles, ranges, *_ in raw_scans:
         ranges = ranges.copy()
         repaired += int(np.count_nonzero(np.isnan(ranges) | (ranges < 0)))
         range_max = float(ranges[np.isfinite(ranges)].max(initial=0.0))
@@ -164,6 +169,9 @@ def read_carmen(path: str | Path) -> CarmenLog:
                 range_max=max(range_max, 0.02),
             )
         )
+    if not odometry:
+        # No ODOM stream: the odometry pose every FLASER / ROBOTLASER1 line carries.
+        odometry = [Odometry(stamp=raw[0], x=raw[5][0], y=raw[5][1], yaw=raw[5][2]) for raw in raw_scans]
     reference = np.array([raw[3] for raw in raw_scans], dtype=np.float64)
     texts = [raw[4] for raw in raw_scans]
     return CarmenLog(

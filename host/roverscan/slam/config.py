@@ -178,6 +178,11 @@ class SlamConfig(BaseModel):
         "the search runs and the matching is made again from its best pose, kept if it reads more "
         "(None: search before every match).",
     )
+    prediction_search_turn_rad: NonNegative | None = Field(
+        default=None,
+        description="With prediction_search_below: a match is also checked by the search when "
+        "the odometry turned more than this since the last scan (None: only poor readings).",
+    )
     adaptive_odometry_noise: bool = Field(
         default=False,
         description="Scale the odometry prior's covariance by κ² estimated online from the "

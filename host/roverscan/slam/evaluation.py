@@ -106,15 +106,17 @@ SICK_LOG_CONFIG = SlamConfig(
     # odometry fits its model (the shared logs with synthetic odometry: ACES the same poses,
     # Freiburg 079 0.176 → 0.178°): the prior's covariance × κ², κ² estimated from the matches'
     # innovations (median of 50, applied from 2.5); a match reading < 0.8 × the recent median
-    # occupancy is made again from a correlative search (±0.4 m, ±0.6 rad around the prediction,
-    # coarsest level) with a Cauchy prior (c = 3σ), kept if it reads 20 % more. With the logs' own
-    # odometry, consecutive / loop errors ACES 0.0817 m, 1.43°, 0.32 m → 0.0655 m, 0.59°, 0.062 m;
+    # occupancy, or after an odometry turn of more than 10°, is made again from a correlative
+    # search (±0.4 m, ±0.6 rad around the prediction, coarsest level) with a Cauchy prior
+    # (c = 3σ), kept if it reads 20 % more. With the logs' own odometry, consecutive / loop
+    # errors ACES 0.0817 m, 1.43°, 0.32 m → 0.0631 m, 0.49°, 0.058 m;
     # Freiburg 079 0.0484 m, 1.35°, 0.059 m → 0.0339 m, 0.69°, 0.050 m (docs/slam.md,
     # "Generalisation").
     adaptive_odometry_noise=True,
     prediction_search_m=0.4,
     prediction_search_rad=0.6,
     prediction_search_below=0.8,
+    prediction_search_turn_rad=0.17,
     robust_odometry_prior=3.0,
 )
 

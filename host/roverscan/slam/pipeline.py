@@ -513,6 +513,7 @@ def recover_poor_match(
     config: SlamConfig,
     result: MatchResult,
     recent_scores: list[float],
+    turn_rad: float = 0.0,
 ) -> MatchResult:
     """``result``, or the match made again from the prediction search's best pose with the robust
     prior when ``result`` reads less than ``prediction_search_below`` × the median of the recent
@@ -529,6 +530,8 @@ def recover_poor_match(
     value = score(result.pose)
     # The first scans have no history to compare with: their matches are always checked.
     poor = len(recent_scores) < 10 or value < config.prediction_search_below * float(np.median(recent_scores))
+    if config.prediction_search_turn_rad is not None and turn_rad > config.prediction_search_turn_rad:
+        poor = True  # wheel odometry errs most in turns
     if poor:
         again = match_with_prior(
             levels, scan, scan_points, points, predicted, prior_information, config, search=True, robust=True
@@ -733,6 +736,7 @@ def run_slam(
                     config,
                     result,
                     match_scores,
+                    abs(float(raw_increment[2])) if raw_increment is not None else 0.0,
                 )
             twist = refit_motion(
                 poses[k - 1], result.pose, stamps[k] - stamps[k - 1], body_twist, scan.time_offsets, config
