@@ -4,8 +4,11 @@ For each space the rover entered, along each of the two wall directions (``wall_
 the space's extent in the map (its cells' 1st to 99th percentile) marks where its bounding walls
 are; the bounding wall on each side is the best-supported wall face parallel to that direction,
 within ``wall_search_m`` of that edge, facing into the space and running along it for at least
-``min_overlap_fraction`` of the space's other extent. The dimension is the
-plane-to-plane distance of the two faces' planes (``wall_pair_distance``: with the wall family's
+``min_overlap_fraction`` of the space's other extent. With the cloud's points, the dimension is
+the distance along the family's normal between the two faces, each placed at its own layer of
+returns inside the space (``_face_offset``: a trimmed, σ-weighted mean, smooth in the points);
+without them, or where a face has too few returns there, the plane-to-plane distance of the two
+faces' planes (``wall_pair_distance``: with the wall family's
 normal where a far face's own fit is tilted by its range noise; a face whose wall plane also holds
 a face seen from its other side is taken on its own points, and the distance at them: its tilt
 holds only there); the longer one is ``<space>.length``, the shorter ``<space>.width``;
@@ -44,6 +47,17 @@ class SpaceMeasureParams:
     min_overlap_fraction: float = 0.3
     parallel_tolerance_deg: float = 5.0
     duplicate_opening_m: float = 0.6  # openings on two faces this close are one
+    # With the cloud's points (``measure_spaces(..., points=…)``): each bounding face is placed
+    # by its own layer of returns inside the space (``_face_offset``), not by its wall plane.
+    face_points: bool = True
+    face_search_m: float = 0.4  # the layer is looked for this far either side of the face's plane
+    face_margin_m: float = 0.2  # returns this close to the space's ends along the face do not count
+    face_margin_z_m: float = 0.1  # nor this close to the floor or the ceiling
+    face_parallel_deg: float = 10.0  # wall planes this parallel may hold parts of the face's layer
+    face_trim_k: float = 3.0  # trimmed at this many of each return's σ across the face ...
+    face_band_floor_m: float = 0.01  # ... at least this much
+    face_sigma_floor_m: float = 0.015  # each return weighs 1 / (σ_across² + this²)
+    face_min_points: int = 50
 
 
 @dataclass
@@ -144,11 +158,81 @@ def _pair_distance(
     return abs(float(plane.signed_distance(face.centroid[None])[0]))
 
 
+def _face_offset(
+    face: WallSegment,
+    segmentation: Segmentation,
+    direction: np.ndarray,
+    span: tuple[float, float],
+    other: np.ndarray,
+    points: np.ndarray,
+    sigma: np.ndarray | None,
+    view: np.ndarray | None,
+    p: SpaceMeasureParams,
+) -> float | None:
+    """Where a bounding face lies along ``direction`` (unit, horizontal, its family's normal)
+    inside the space: the weighted mean position of its layer of returns there, or None when too
+    few.
+
+    The layer is every return within the space's span along the face (``span`` along ``other``,
+    ``face_margin_m`` in from its ends), clear of floor and ceiling, seen from the face's side
+    (``Cloud.view``), and on no plane but the face's own, the walls parallel to it (slices of the
+    same layer) and planes of kind other (the scanner-height plane): the points of its wall plane
+    are a band cut out of a far face's layer (σ 6–8 cm from 6–8 m against a band of at most 8 cm)
+    and its plane's tilt and extent carry the other rooms' passes into this one. Starting at the
+    plane's position in the middle of the span, the returns within ``face_trim_k`` of their own
+    σ across the face (σ · |cos incidence|, at least ``face_band_floor_m``) of the current
+    position are averaged, each weighted 1 / (σ_across² + ``face_sigma_floor_m``²), until the
+    position settles: symmetric, so a far face's noise does not bias it, and a smooth function of
+    the points (a millimetre's move of a rover's cloud moves it by a millimetre)."""
+    plane = segmentation.planes[face.plane_index]
+    d, o = direction[:2], other[:2]
+    n2 = plane.normal[:2]
+    centre = float((plane.offset_m - 0.5 * (span[0] + span[1]) * float(n2 @ o)) / float(n2 @ d))
+    s = points[:, :2] @ d
+    along = points[:, :2] @ o
+    near = np.abs(s - centre) <= p.face_search_m
+    near &= (along >= span[0] + p.face_margin_m) & (along <= span[1] - p.face_margin_m)
+    z = points[:, 2]
+    near &= (z >= face.floor_z_m + p.face_margin_z_m) & (z <= face.top_z_m - p.face_margin_z_m)
+    cos_parallel = math.cos(math.radians(p.face_parallel_deg))
+    allowed = np.array(
+        [
+            pl.kind == PlaneKind.OTHER
+            or (pl.kind == PlaneKind.WALL and abs(float(pl.normal[:2] @ d)) >= cos_parallel)
+            for pl in segmentation.planes
+        ]
+        + [True]  # label −1: on no plane
+    )
+    idx = np.flatnonzero(near)
+    idx = idx[allowed[segmentation.labels[idx]]]
+    across = np.full(len(idx), p.face_band_floor_m) if sigma is None else np.asarray(sigma)[idx]
+    if view is not None:
+        facing = view[idx, :2] @ face.normal[:2]
+        seen = facing > 0.0
+        idx, across = idx[seen], across[seen] * facing[seen]
+    limit = p.face_trim_k * np.maximum(across, p.face_band_floor_m)
+    weight = 1.0 / (across**2 + p.face_sigma_floor_m**2)
+    si = s[idx]
+    for _ in range(10):
+        keep = np.abs(si - centre) <= limit
+        if np.count_nonzero(keep) < p.face_min_points:
+            return None
+        moved = float(np.sum(weight[keep] * si[keep]) / np.sum(weight[keep]))
+        settled = abs(moved - centre) < 1e-6
+        centre = moved
+        if settled:
+            break
+    return centre
+
+
 def measure_spaces(
     spaces: list[Space],
     segmentation: Segmentation,
     segments: list[WallSegment],
     params: SpaceMeasureParams | None = None,
+    points: np.ndarray | None = None,
+    point_sigma: np.ndarray | None = None,
+    view: np.ndarray | None = None,
 ) -> SpaceMeasurements:
     """``<space>.length``, ``.width`` and ``.height`` of every entered space; ``missing`` says why not."""
     p = params or SpaceMeasureParams()
@@ -197,11 +281,22 @@ def measure_spaces(
             across.append(other)
             middle = 0.5 * sum(float(f.point_at(0.5 * (f.u_min_m + f.u_max_m)) @ d[:2]) for f in (lo, hi))
             centres.append((d[:2], middle))
+            distance = _pair_distance(a, b, d, own)
+            fitted = ""
+            if p.face_points and points is not None:
+                span = space.span_along(other)
+                ends = [
+                    _face_offset(face, segmentation, d, span, other, points, point_sigma, view, p)
+                    for face in (lo, hi)
+                ]
+                if ends[0] is not None and ends[1] is not None:
+                    distance = abs(ends[1] - ends[0])
+                    fitted = "; each face's plane fitted with the family's normal to its returns in the space"
             spans.append(
                 (
-                    _pair_distance(a, b, d, own),
+                    distance,
                     f"plane-to-plane distance between the space's bounding wall faces along {bearing:.1f}° "
-                    f"({lo.points} and {hi.points} points)",
+                    f"({lo.points} and {hi.points} points{fitted})",
                 )
             )
         if len(spans) == 2:

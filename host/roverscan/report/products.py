@@ -141,7 +141,9 @@ def write_survey_products(
         others = [t[:, :2] for rover, t in survey.trajectories.items() if rover != survey.reference]
         entering = np.vstack([trajectory[:, :2], *others])
         spaces = find_spaces(grid.probabilities, grid.resolution, grid.origin, entering, paths_xy=paths)
-        space_dims = measure_spaces(spaces, segmentation, walls)
+        space_dims = measure_spaces(
+            spaces, segmentation, walls, points=points, point_sigma=cloud.range_sigma_m, view=cloud.view
+        )
         openings = place_openings(walls)
         opening_dims = opening_measurements(openings)
     measurements = Measurements(
