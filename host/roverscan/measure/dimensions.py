@@ -113,6 +113,90 @@ def distance_along(a: Plane, b: Plane, direction: np.ndarray) -> float:
     return abs(float((b.centroid - a.centroid) @ direction))
 
 
+@dataclass(frozen=True)
+class LayerParams:
+    """How a wall face's layer of returns is gathered and averaged (``layer_position``)."""
+
+    search_m: float = 0.4  # the layer is looked for this far either side of the starting position
+    margin_m: float = 0.2  # returns this close to the span's ends along the face do not count
+    margin_z_m: float = 0.1  # nor this close to the floor or the ceiling
+    parallel_deg: float = 10.0  # wall planes this parallel may hold parts of the face's layer
+    trim_k: float = 3.0  # trimmed at this many of each return's σ across the face ...
+    band_floor_m: float = 0.01  # ... at least this much
+    sigma_floor_m: float = 0.015  # each return weighs 1 / (σ_across² + this²)
+    min_points: int = 50
+
+
+def layer_position(
+    segmentation: Segmentation,
+    points: np.ndarray,
+    sigma: np.ndarray | None,
+    view: np.ndarray | None,
+    direction: np.ndarray,
+    seen_from: np.ndarray,
+    start: float,
+    along_axis: np.ndarray,
+    span: tuple[float, float],
+    z_range: tuple[float, float] | None,
+    params: LayerParams | None = None,
+) -> float | None:
+    """Where a wall face lies along ``direction`` (unit, horizontal): the weighted mean position of
+    its layer of returns, or None when too few.
+
+    The layer is every return within ``span`` along the face (positions along ``along_axis``,
+    horizontal, ``margin_m`` in from its ends), inside ``z_range`` (less the
+    margins), seen from the side ``seen_from`` (horizontal unit vector, ``Cloud.view``), and on
+    no plane but walls within ``parallel_deg`` of the face (its own and the slices of the same
+    layer) and planes of kind other (the scanner-height plane): a far face's wall plane holds a
+    band cut out of its layer (σ 6–8 cm from 6–8 m against a band of at most 8 cm), and its
+    tilt and extent carry other parts of the survey into this one. Starting at ``start``, the
+    returns within ``trim_k`` of their own σ across the face (σ · |cos incidence|, at least
+    ``band_floor_m``) of the current position are averaged, each weighted 1 / (σ_across² +
+    ``sigma_floor_m``²), until the position settles: symmetric in the noise, and a smooth function
+    of the points (a millimetre's move of a rover's cloud moves it by a millimetre)."""
+    p = params or LayerParams()
+    d = np.asarray(direction, dtype=np.float64)[:2]
+    o = np.asarray(along_axis, dtype=np.float64)[:2]
+    s = points[:, :2] @ d
+    along = points[:, :2] @ o
+    lo, hi = sorted(span)
+    near = np.abs(s - start) <= p.search_m
+    near &= (along >= lo + p.margin_m) & (along <= hi - p.margin_m)
+    if z_range is not None:
+        z = points[:, 2]
+        near &= (z >= z_range[0] + p.margin_z_m) & (z <= z_range[1] - p.margin_z_m)
+    cos_parallel = math.cos(math.radians(p.parallel_deg))
+    allowed = np.array(
+        [
+            pl.kind == PlaneKind.OTHER
+            or (pl.kind == PlaneKind.WALL and abs(float(pl.normal[:2] @ d)) >= cos_parallel)
+            for pl in segmentation.planes
+        ]
+        + [True]  # label −1: on no plane
+    )
+    idx = np.flatnonzero(near)
+    idx = idx[allowed[segmentation.labels[idx]]]
+    across = np.full(len(idx), p.band_floor_m) if sigma is None else np.asarray(sigma)[idx]
+    if view is not None:
+        facing = view[idx, :2] @ np.asarray(seen_from, dtype=np.float64)[:2]
+        seen = facing > 0.0
+        idx, across = idx[seen], across[seen] * facing[seen]
+    limit = p.trim_k * np.maximum(across, p.band_floor_m)
+    weight = 1.0 / (across**2 + p.sigma_floor_m**2)
+    si = s[idx]
+    centre = float(start)
+    for _ in range(10):
+        keep = np.abs(si - centre) <= limit
+        if np.count_nonzero(keep) < p.min_points:
+            return None
+        moved = float(np.sum(weight[keep] * si[keep]) / np.sum(weight[keep]))
+        settled = abs(moved - centre) < 1e-6
+        centre = moved
+        if settled:
+            break
+    return centre
+
+
 def wall_pair_distance(
     a: Plane, b: Plane, direction: np.ndarray, max_own_tilt_deg: float = 1.0, far: bool = False
 ) -> float:

@@ -23,14 +23,16 @@ to jamb, ``height`` sill (or floor) to head.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 
 from roverscan.measure.dimensions import (
+    LayerParams,
     Measurement,
     Measurements,
     MeasureParams,
+    layer_position,
     wall_families,
     wall_pair_distance,
 )
@@ -50,14 +52,7 @@ class SpaceMeasureParams:
     # With the cloud's points (``measure_spaces(..., points=…)``): each bounding face is placed
     # by its own layer of returns inside the space (``_face_offset``), not by its wall plane.
     face_points: bool = True
-    face_search_m: float = 0.4  # the layer is looked for this far either side of the face's plane
-    face_margin_m: float = 0.2  # returns this close to the space's ends along the face do not count
-    face_margin_z_m: float = 0.1  # nor this close to the floor or the ceiling
-    face_parallel_deg: float = 10.0  # wall planes this parallel may hold parts of the face's layer
-    face_trim_k: float = 3.0  # trimmed at this many of each return's σ across the face ...
-    face_band_floor_m: float = 0.01  # ... at least this much
-    face_sigma_floor_m: float = 0.015  # each return weighs 1 / (σ_across² + this²)
-    face_min_points: int = 50
+    face_layer: LayerParams = field(default_factory=LayerParams)
 
 
 @dataclass
@@ -170,59 +165,27 @@ def _face_offset(
     p: SpaceMeasureParams,
 ) -> float | None:
     """Where a bounding face lies along ``direction`` (unit, horizontal, its family's normal)
-    inside the space: the weighted mean position of its layer of returns there, or None when too
-    few.
-
-    The layer is every return within the space's span along the face (``span`` along ``other``,
-    ``face_margin_m`` in from its ends), clear of floor and ceiling, seen from the face's side
-    (``Cloud.view``), and on no plane but the face's own, the walls parallel to it (slices of the
-    same layer) and planes of kind other (the scanner-height plane): the points of its wall plane
-    are a band cut out of a far face's layer (σ 6–8 cm from 6–8 m against a band of at most 8 cm)
-    and its plane's tilt and extent carry the other rooms' passes into this one. Starting at the
-    plane's position in the middle of the span, the returns within ``face_trim_k`` of their own
-    σ across the face (σ · |cos incidence|, at least ``face_band_floor_m``) of the current
-    position are averaged, each weighted 1 / (σ_across² + ``face_sigma_floor_m``²), until the
-    position settles: symmetric, so a far face's noise does not bias it, and a smooth function of
-    the points (a millimetre's move of a rover's cloud moves it by a millimetre)."""
+    inside the space: its layer of returns within the space's span along the face (``span`` along
+    ``other``), seen from its side, clear of floor and ceiling (``layer_position``), from its
+    plane's position in the middle of the span; None when too few returns."""
     plane = segmentation.planes[face.plane_index]
-    d, o = direction[:2], other[:2]
     n2 = plane.normal[:2]
-    centre = float((plane.offset_m - 0.5 * (span[0] + span[1]) * float(n2 @ o)) / float(n2 @ d))
-    s = points[:, :2] @ d
-    along = points[:, :2] @ o
-    near = np.abs(s - centre) <= p.face_search_m
-    near &= (along >= span[0] + p.face_margin_m) & (along <= span[1] - p.face_margin_m)
-    z = points[:, 2]
-    near &= (z >= face.floor_z_m + p.face_margin_z_m) & (z <= face.top_z_m - p.face_margin_z_m)
-    cos_parallel = math.cos(math.radians(p.face_parallel_deg))
-    allowed = np.array(
-        [
-            pl.kind == PlaneKind.OTHER
-            or (pl.kind == PlaneKind.WALL and abs(float(pl.normal[:2] @ d)) >= cos_parallel)
-            for pl in segmentation.planes
-        ]
-        + [True]  # label −1: on no plane
+    start = float(
+        (plane.offset_m - 0.5 * (span[0] + span[1]) * float(n2 @ other[:2])) / float(n2 @ direction[:2])
     )
-    idx = np.flatnonzero(near)
-    idx = idx[allowed[segmentation.labels[idx]]]
-    across = np.full(len(idx), p.face_band_floor_m) if sigma is None else np.asarray(sigma)[idx]
-    if view is not None:
-        facing = view[idx, :2] @ face.normal[:2]
-        seen = facing > 0.0
-        idx, across = idx[seen], across[seen] * facing[seen]
-    limit = p.face_trim_k * np.maximum(across, p.face_band_floor_m)
-    weight = 1.0 / (across**2 + p.face_sigma_floor_m**2)
-    si = s[idx]
-    for _ in range(10):
-        keep = np.abs(si - centre) <= limit
-        if np.count_nonzero(keep) < p.face_min_points:
-            return None
-        moved = float(np.sum(weight[keep] * si[keep]) / np.sum(weight[keep]))
-        settled = abs(moved - centre) < 1e-6
-        centre = moved
-        if settled:
-            break
-    return centre
+    return layer_position(
+        segmentation,
+        points,
+        sigma,
+        view,
+        direction,
+        face.normal,
+        start,
+        other,
+        span,
+        (face.floor_z_m, face.top_z_m),
+        p.face_layer,
+    )
 
 
 def measure_spaces(
