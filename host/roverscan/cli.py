@@ -186,6 +186,19 @@ def process(
     _print_summary(report, out)
 
 
+def _only_a_demo_session(out: Path, session: Path) -> bool:
+    """``out`` holds nothing but ``session``, and that holds nothing but a session's own files."""
+    from roverscan.session.manifest import GROUND_TRUTH_FILE, SESSION_FILE
+
+    if not out.is_dir() or [p.name for p in out.iterdir()] != [session.name] or not session.is_dir():
+        return False
+    names = [p.name for p in session.iterdir()]
+    own = {SESSION_FILE, f"{SESSION_FILE}.partial", GROUND_TRUTH_FILE}
+    return SESSION_FILE in names and all(
+        (session / n).is_file() and (n in own or n.endswith(".mcap")) for n in names
+    )
+
+
 @app.command()
 def demo(
     world: WorldOption = "corridor",
@@ -201,8 +214,9 @@ def demo(
 
     session = out / "session"
     world_model, team = _world_and_team(world, rovers, None)
-    # Checks before anything is written: OUT is empty, or holds an earlier demo's products.
-    prepare_output_dir(out, session, force=force)
+    # Checks before anything is written: OUT is empty, or holds an earlier demo's products, or only
+    # the session of a demo stopped before its products (then nothing but session files is replaced).
+    prepare_output_dir(out, session, force=force or _only_a_demo_session(out, session))
     run_simulation(world_model, team, seed, session, True, quiet)
     with progress_bars(not quiet) as progress:
         report = process_session(session, out, force=True, progress=progress)

@@ -226,3 +226,25 @@ def test_negative_seed_is_a_usage_error(tmp_path: Path, command: list[str]) -> N
     assert result.returncode == 2, result.stderr
     assert "Invalid value for '--seed'" in result.stderr
     assert "Traceback" not in result.stderr
+
+
+def test_demo_stopped_before_its_products_runs_again(tmp_path: Path) -> None:
+    """A demo interrupted after simulating leaves OUT/session alone: running it again is allowed."""
+    out = tmp_path / "o"
+    _session(out / "session", ["r1"])
+    (out / "session" / "session.toml.partial").write_text("")
+    result = roverscan(
+        "demo", "--world", str(FIXTURES / "short-corridor.toml"), "--rovers", "1", "-q", "--out", str(out)
+    )
+    assert result.returncode == 0, result.stderr
+    assert (out / "report.json").is_file()
+
+
+def test_demo_keeps_a_file_of_the_users_inside_out_session(tmp_path: Path) -> None:
+    out = tmp_path / "o"
+    _session(out / "session", ["r1"])
+    (out / "session" / "notes.txt").write_text("keep me")
+    result = roverscan("demo", "--world", str(FIXTURES / "short-corridor.toml"), "--out", str(out))
+    assert_one_line_error(result, str(out), "--force")
+    assert (out / "session" / "notes.txt").read_text() == "keep me"
+    assert sorted(p.name for p in (out / "session").iterdir()) == ["notes.txt", "r1.mcap", "session.toml"]
