@@ -229,6 +229,18 @@ def test_cut_mcap_is_refused_then_read_up_to_the_cut(
     assert float(match.group(1)) == pytest.approx(last - START_TIME, abs=1e-3)
 
 
+def test_slam_input_of_a_cut_session_says_it_is_cut(
+    long_session: tuple[Path, RoverStreams], tmp_path: Path
+) -> None:
+    """``roverscan slam`` reads a cut recording as far as it goes, and warns that it was cut."""
+    from roverscan.session.inputs import open_slam_input
+
+    source, _ = long_session
+    data = open_slam_input(copy_session(source, tmp_path / "s", cut_mcap_to=0.6))
+    assert data.scans
+    assert any("r1.mcap: truncated MCAP (readable up to t=" in w for w in data.warnings())
+
+
 def test_damaged_chunk_in_the_middle(long_session: tuple[Path, RoverStreams], tmp_path: Path) -> None:
     path = copy_session(long_session[0], tmp_path / "s")
     data = bytearray((path / "r1.mcap").read_bytes())

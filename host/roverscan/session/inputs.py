@@ -52,10 +52,11 @@ class SlamInput:
     repaired_ranges: int = 0
     empty_scans: int = 0
     undecodable: int = 0
+    read_warnings: list[str] = field(default_factory=list)  # the reader's (a truncated recording)
 
     def warnings(self) -> list[str]:
         """One line per kind of problem cleaned away."""
-        lines = []
+        lines = list(self.read_warnings)
         if self.skipped_out_of_order:
             lines.append(
                 f"{self.path}: skipped {self.skipped_out_of_order} scan(s) not later than the one before"
@@ -139,6 +140,8 @@ def open_slam_input(path: str | Path, rover: str | None = None, scan_topic: str 
         repaired = carmen.repaired_ranges
     result = _cleaned(kind, path, scans, texts, odometry, mount, reference, undecodable)
     result.repaired_ranges += repaired
+    if kind == "session":
+        result.read_warnings = list(reader.warnings)
     for line in result.warnings():
         log.warning("%s", line)
     return result
