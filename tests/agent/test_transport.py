@@ -124,7 +124,10 @@ def test_listening_twice_on_one_port_is_a_one_line_error() -> None:
     endpoint = f"tcp/127.0.0.1:{free_port()}"
     first = open_session(peer_settings(listen=[endpoint]))
     try:
-        with pytest.raises(RoverscanError, match="cannot open a zenoh peer session"):
+        with pytest.raises(RoverscanError, match="cannot open a zenoh peer session") as caught:
             open_session(peer_settings(listen=[endpoint]))
     finally:
         first.close()
+    message = str(caught.value)
+    assert "Address already in use" in message
+    assert ".rs:" not in message  # zenoh's Rust source locations are left out

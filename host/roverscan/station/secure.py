@@ -17,6 +17,7 @@ import zenoh
 
 from roverscan.errors import RoverscanError
 from roverscan.station.keys import CONFIG_FILE
+from roverscan.transport.session import zenoh_error_text
 
 _TLS_FILES = (
     "root_ca_certificate",
@@ -75,7 +76,7 @@ def zenoh_config_of(config: dict[str, object]) -> zenoh.Config:
     try:
         return zenoh.Config.from_json5(json.dumps(config))
     except zenoh.ZError as exc:
-        raise RoverscanError(f"zenoh refused the configuration: {exc}") from None
+        raise RoverscanError(f"zenoh refused the configuration: {zenoh_error_text(exc)}") from None
 
 
 def open_member_session(config: dict[str, object], *, wait_s: float | None = 5.0) -> zenoh.Session:
@@ -88,7 +89,7 @@ def open_member_session(config: dict[str, object], *, wait_s: float | None = 5.0
     try:
         session = zenoh.open(zenoh_config_of(config))
     except zenoh.ZError as exc:
-        raise RoverscanError(f"cannot open the zenoh session: {exc}") from None
+        raise RoverscanError(f"cannot open the zenoh session: {zenoh_error_text(exc)}") from None
     if not connect or wait_s is None:
         return session
     deadline = time.monotonic() + wait_s

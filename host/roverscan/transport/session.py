@@ -102,6 +102,14 @@ def zenoh_config(settings: ZenohSettings) -> zenoh.Config:
     return config
 
 
+_RUST_SOURCE = re.compile(r"\s+at \S+\.rs:\d+\.?")
+
+
+def zenoh_error_text(exc: Exception) -> str:
+    """Zenoh's error message without the Rust source locations it carries (``at …/tcp.rs:61.``)."""
+    return _RUST_SOURCE.sub("", str(exc)).strip()
+
+
 def open_session(settings: ZenohSettings) -> zenoh.Session:
     """An open Zenoh session; an endpoint that cannot be listened on is a one-line error."""
     try:
@@ -109,5 +117,5 @@ def open_session(settings: ZenohSettings) -> zenoh.Session:
     except zenoh.ZError as exc:
         where = ", ".join(settings.listen) or "(no listen endpoints)"
         raise RoverscanError(
-            f"cannot open a zenoh {settings.mode} session listening on {where}: {exc}"
+            f"cannot open a zenoh {settings.mode} session listening on {where}: {zenoh_error_text(exc)}"
         ) from None
