@@ -248,3 +248,18 @@ def test_demo_keeps_a_file_of_the_users_inside_out_session(tmp_path: Path) -> No
     assert_one_line_error(result, str(out), "--force")
     assert (out / "session" / "notes.txt").read_text() == "keep me"
     assert sorted(p.name for p in (out / "session").iterdir()) == ["notes.txt", "r1.mcap", "session.toml"]
+
+
+@pytest.mark.parametrize(
+    ("option", "value"), [("--max-speed", "-1"), ("--max-speed", "50"), ("--accel", "0")]
+)
+def test_teleop_limits_out_of_range(option: str, value: str) -> None:
+    result = roverscan("teleop", "--rover", "r1", "--gamepad", "none", option, value)
+    assert_one_line_error(result, option, f"{float(value)}")
+
+
+def test_firmware_sim_negative_speed(tmp_path: Path) -> None:
+    result = roverscan("firmware", "sim", "drive", "--link", str(tmp_path / "uno"), "--speed", "-1")
+    assert result.returncode == 2, result.stderr
+    assert "Invalid value for '--speed'" in result.stderr
+    assert not (tmp_path / "uno").exists()

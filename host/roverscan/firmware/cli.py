@@ -36,7 +36,9 @@ def sim(
     trace: Path | None = typer.Option(
         None, "--trace", help="write motor PWM, direction pins and ticks as JSON lines"
     ),
-    speed: float = typer.Option(1.0, "--speed", help="simulated time per real time (0: as fast as possible)"),
+    speed: float = typer.Option(
+        1.0, "--speed", help="simulated time per real time (0: as fast as possible)", min=0.0
+    ),
     peer_link: Path | None = typer.Option(
         None, "--peer-link", help="uwb: serial device of the second simulated Nano (default: LINK-peer)"
     ),

@@ -186,11 +186,24 @@ def teleop(
     ] = "auto",
 ) -> None:
     """Drive rovers from the keyboard: w/s a/d or arrows step the speeds, Space stops, Tab switches."""
+    from pydantic import ValidationError
+
+    from roverscan.errors import RoverscanError
     from roverscan.station.gamepad import find_gamepad
     from roverscan.station.teleop import Teleop, TeleopLimits
     from roverscan.station.teleop_ui import run_teleop_terminal
 
-    limits = TeleopLimits(max_linear_mps=max_speed, max_angular_radps=max_turn, linear_accel_mps2=accel)
+    try:
+        limits = TeleopLimits(max_linear_mps=max_speed, max_angular_radps=max_turn, linear_accel_mps2=accel)
+    except ValidationError as exc:
+        error = exc.errors()[0]
+        options = {
+            "max_linear_mps": "--max-speed",
+            "max_angular_radps": "--max-turn",
+            "linear_accel_mps2": "--accel",
+        }
+        option = options.get(str(error["loc"][0]) if error["loc"] else "", "teleop limits")
+        raise RoverscanError(f"{option} {error['input']}: {error['msg']}") from None
     pad = find_gamepad() if gamepad == "auto" else None if gamepad == "none" else Path(gamepad)
     session = open_station_session(credentials, connect, listen, mode)
     try:
