@@ -109,7 +109,7 @@ SICK_LOG_CONFIG = SlamConfig(
     # occupancy, or after an odometry turn of more than 10°, is made again from a correlative
     # search (±0.4 m, ±0.6 rad around the prediction, coarsest level) with a Cauchy prior
     # (c = 3σ), kept if it reads 20 % more. With the logs' own odometry, consecutive / loop
-    # errors ACES 0.0817 m, 1.43°, 0.32 m → 0.0631 m, 0.49°, 0.058 m;
+    # errors ACES 0.0817 m, 1.43°, 0.32 m → 0.0615 m, 0.49°, 0.057 m;
     # Freiburg 079 0.0484 m, 1.35°, 0.059 m → 0.0339 m, 0.69°, 0.050 m (docs/slam.md,
     # "Generalisation").
     adaptive_odometry_noise=True,

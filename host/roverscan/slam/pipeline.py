@@ -458,8 +458,8 @@ def prediction_search(
 ) -> FloatArray:
     """A start for the matching near ``predicted``: on ``grid`` (the coarsest level), the heading
     within ±prediction_search_rad (steps of prediction_search_step_rad) at which the scan's
-    returns read the highest weighted sum of occupancy, then at the three best headings the shift
-    within ±prediction_search_m (steps of half a cell) that reads the most. The prediction itself
+    returns read the highest weighted sum of occupancy, then at that heading the shift within
+    ±prediction_search_m (steps of half a cell) that reads the most. The prediction itself
     unless a candidate reads more: wheel odometry can err by tens of degrees in a turn on the spot,
     beyond the Gauss-Newton matching's reach."""
     assert config.prediction_search_m is not None
@@ -474,15 +474,14 @@ def prediction_search(
     count_t = int(np.floor(config.prediction_search_m / step_m))
     offsets = np.arange(-count_t, count_t + 1) * step_m
     dx, dy = np.meshgrid(offsets, offsets, indexing="ij")
-    for h in np.argsort(-heading_scores, kind="stable")[:3]:
-        shifted = np.stack(
-            [predicted[0] + dx.ravel(), predicted[1] + dy.ravel(), np.full(dx.size, candidates[h, 2])],
-            axis=-1,
-        )
-        scores = pose_scores(grid, points, w, shifted)
-        k = int(np.argmax(scores))
-        if scores[k] > best_score + 1e-9:
-            best_score, best = float(scores[k]), shifted[k]
+    h = int(np.argmax(heading_scores))  # the first of equal readings
+    shifted = np.stack(
+        [predicted[0] + dx.ravel(), predicted[1] + dy.ravel(), np.full(dx.size, candidates[h, 2])], axis=-1
+    )
+    scores = pose_scores(grid, points, w, shifted)
+    k = int(np.argmax(scores))
+    if scores[k] > best_score + 1e-9:
+        best = shifted[k]
     return best
 
 
@@ -533,12 +532,17 @@ def recover_poor_match(
     if config.prediction_search_turn_rad is not None and turn_rad > config.prediction_search_turn_rad:
         poor = True  # wheel odometry errs most in turns
     if poor:
-        again = match_with_prior(
-            levels, scan, scan_points, points, predicted, prior_information, config, search=True, robust=True
-        )
-        again_value = score(again.pose)
-        if again_value > value * _RECOVERY_GAIN:
-            result, value = again, again_value
+        start = prediction_search(levels[-1], points, weights, predicted, config)
+        coarse = pose_scores(levels[-1], points, w, np.stack([result.pose, start]))
+        # Matched again only when the search found a pose reading more than the match on the
+        # coarsest level (in a turn the match mostly stands, and the re-match costs a match).
+        if coarse[1] > coarse[0]:
+            again = match_with_prior(
+                levels, scan, scan_points, points, predicted, prior_information, config, start, False, True
+            )
+            again_value = score(again.pose)
+            if again_value > value * _RECOVERY_GAIN:
+                result, value = again, again_value
     recent_scores.append(value)
     if len(recent_scores) > 20:
         del recent_scores[0]
