@@ -5,7 +5,9 @@ from __future__ import annotations
 from pathlib import Path
 
 import numpy as np
+import pytest
 
+from roverscan.errors import RoverscanError
 from roverscan.export.ifc import write_ifc
 from roverscan.export.pointcloud import classification_codes, write_e57, write_las, write_ply
 from roverscan.measure.spaces import SpaceBox
@@ -51,6 +53,14 @@ def test_e57_read_by_pye57(tmp_path: Path) -> None:
     data = pye57.E57(str(tmp_path / "c.e57")).read_scan(0, colors=True, ignore_missing_fields=True)
     assert np.allclose(data["cartesianZ"], points[:, 2], atol=1e-5)
     assert np.array_equal(np.asarray(data["colorGreen"]), rgb[:, 1])
+
+
+def test_e57_writer_failure_is_a_roverscan_error() -> None:
+    """libE57's exception (not an OSError) becomes one line naming the file, so the products
+    record it under not_produced instead of ending the processing with a traceback."""
+    points, rgb, _ = _cloud(10)
+    with pytest.raises(RoverscanError, match=r"/proc/roverscan-test\.e57: the E57 writer failed"):
+        write_e57(Path("/proc/roverscan-test.e57"), points, rgb)
 
 
 def test_ifc_walls_openings_and_spaces_match_the_measurements(tmp_path: Path) -> None:

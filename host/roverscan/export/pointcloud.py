@@ -85,19 +85,23 @@ def write_e57(path: Path, points: FloatArray, rgb: NDArray[np.uint8], name: str 
     _check(points, rgb, np.zeros(len(points), np.uint8), path)
     if path.exists():
         path.unlink()  # pye57 will not overwrite
-    e57 = pye57.E57(str(path), mode="w")
     try:
-        e57.write_scan_raw(
-            {
-                "cartesianX": np.ascontiguousarray(points[:, 0]),
-                "cartesianY": np.ascontiguousarray(points[:, 1]),
-                "cartesianZ": np.ascontiguousarray(points[:, 2]),
-                "colorRed": np.ascontiguousarray(rgb[:, 0]),
-                "colorGreen": np.ascontiguousarray(rgb[:, 1]),
-                "colorBlue": np.ascontiguousarray(rgb[:, 2]),
-            },
-            name=name,
-        )
-    finally:
-        e57.close()
+        e57 = pye57.E57(str(path), mode="w")
+        try:
+            e57.write_scan_raw(
+                {
+                    "cartesianX": np.ascontiguousarray(points[:, 0]),
+                    "cartesianY": np.ascontiguousarray(points[:, 1]),
+                    "cartesianZ": np.ascontiguousarray(points[:, 2]),
+                    "colorRed": np.ascontiguousarray(rgb[:, 0]),
+                    "colorGreen": np.ascontiguousarray(rgb[:, 1]),
+                    "colorBlue": np.ascontiguousarray(rgb[:, 2]),
+                },
+                name=name,
+            )
+        finally:
+            e57.close()
+    except pye57.libe57.E57Exception as exc:
+        # libE57's own exception derives from Exception only: named here with the file it concerns.
+        raise RoverscanError(f"{path}: the E57 writer failed ({exc})") from None
     return path
