@@ -183,6 +183,11 @@ class SlamConfig(BaseModel):
         description="With prediction_search_below: a match is also checked by the search when "
         "the odometry turned more than this since the last scan (None: only poor readings).",
     )
+    prediction_search_turn_min_noise: Positive = Field(
+        default=1.5,
+        description="With adaptive_odometry_noise: the turn check runs only while the odometry's "
+        "estimated κ² is at least this (odometry that fits its model turns as the matches do).",
+    )
     adaptive_odometry_noise: bool = Field(
         default=False,
         description="Scale the odometry prior's covariance by κ² estimated online from the "

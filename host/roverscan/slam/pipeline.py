@@ -10,6 +10,7 @@ For every horizontal scan, in order:
 
 from __future__ import annotations
 
+import statistics
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 
@@ -423,7 +424,7 @@ class OdometryNoise:
         if len(self.values) > self.window:
             del self.values[0]
         if len(self.values) >= 10:
-            self.estimate = float(np.clip(np.median(self.values) / _CHI2_3_MEDIAN, 1.0, self.max_scale))
+            self.estimate = min(max(statistics.median(self.values) / _CHI2_3_MEDIAN, 1.0), self.max_scale)
             self.scale2 = self.estimate if self.estimate >= self.min_scale else 1.0
 
 
@@ -528,7 +529,9 @@ def recover_poor_match(
 
     value = score(result.pose)
     # The first scans have no history to compare with: their matches are always checked.
-    poor = len(recent_scores) < 10 or value < config.prediction_search_below * float(np.median(recent_scores))
+    poor = len(recent_scores) < 10 or value < config.prediction_search_below * statistics.median(
+        recent_scores
+    )
     if config.prediction_search_turn_rad is not None and turn_rad > config.prediction_search_turn_rad:
         poor = True  # wheel odometry errs most in turns
     if poor:
@@ -740,7 +743,17 @@ def run_slam(
                     config,
                     result,
                     match_scores,
-                    abs(float(raw_increment[2])) if raw_increment is not None else 0.0,
+                    # A turn is checked only while the matches show odometry noisier than its
+                    # model (κ² ≥ prediction_search_turn_min_noise): odometry that fits it turns
+                    # as the matches do, and ACES's synthetic odometry turned > 10° before 234 of
+                    # its 440 scans (the searches cost 0.11 s of its ~0.96 s, the poses the same).
+                    abs(float(raw_increment[2]))
+                    if raw_increment is not None
+                    and (
+                        odometry_noise is None
+                        or odometry_noise.estimate >= config.prediction_search_turn_min_noise
+                    )
+                    else 0.0,
                 )
             twist = refit_motion(
                 poses[k - 1], result.pose, stamps[k] - stamps[k - 1], body_twist, scan.time_offsets, config
