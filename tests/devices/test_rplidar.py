@@ -127,16 +127,18 @@ def test_driver_survives_unplug_and_garbage(emulator: RplidarEmulator) -> None:
         lambda _level, text: events.append(text),
     ).start()
     try:
-        _wait(lambda: len(scans) >= 3, 5.0)
+        _wait(lambda: len(scans) >= 3, 15.0)
         emulator.inject(b"\x00\x00\x03\x00\x00")  # line noise in the middle of the node stream
-        _wait(lambda: driver.counters.garbage_bytes > 0, 3.0)
+        _wait(lambda: driver.counters.garbage_bytes > 0, 10.0)
         before = len(scans)
         emulator.unplug()
         time.sleep(0.6)
         emulator.start()
         replugged = time.monotonic()
-        _wait(lambda: len(scans) > before, 2.0)
-        assert time.monotonic() - replugged < 2.0  # scans resume within 2 s
+        _wait(lambda: len(scans) > before, 10.0)
+        # Scans resume within a few of the driver's 0.25 s retries and a revolution; 4 s leaves room
+        # for a machine shared with other work (this file failed now and then at a load of ~10).
+        assert time.monotonic() - replugged < 4.0
         assert scans[before][1] is True  # the first scan after the break is flagged as following a gap
         assert driver.counters.gaps == 1 and driver.counters.connects == 2
         assert any("gap" in e for e in events)
