@@ -263,3 +263,22 @@ def test_firmware_sim_negative_speed(tmp_path: Path) -> None:
     assert result.returncode == 2, result.stderr
     assert "Invalid value for '--speed'" in result.stderr
     assert not (tmp_path / "uno").exists()
+
+
+def test_slam_warns_once_per_problem_naming_the_first_bad_line(tmp_path: Path) -> None:
+    # 40 readable FLASER lines of a square room, then two that cannot be read.
+    lines = []
+    for k in range(40):
+        ranges = " ".join(["2.0"] * 180)
+        x = 0.02 * k
+        lines.append(f"FLASER 180 {ranges} {x} 0 0 {x} 0 0 {k * 0.1:.1f} host {k * 0.1:.1f}")
+    lines += ["FLASER 180 1.0 2.0", "ODOM x"]
+    log = tmp_path / "cut.log"
+    log.write_text("\n".join(lines) + "\n")
+    result = roverscan("slam", str(log), "--out", str(tmp_path / "t.tum"))
+    assert result.returncode == 0, result.stderr
+    stderr = result.stderr.splitlines()
+    warned = [line for line in stderr if "could not be read" in line or "unreadable" in line]
+    assert len(warned) == 1, result.stderr  # the logging module's copy of it is not printed as well
+    assert warned[0].startswith("warning:") and "2 message(s) or line(s)" in warned[0]
+    assert "first: line 41 (FLASER)" in warned[0]

@@ -52,6 +52,7 @@ class CarmenLog:
     repaired_ranges: int = 0  # NaN or negative readings, read as no return
     no_return_m: float | None = None
     kinds: dict[str, int] = field(default_factory=dict)
+    first_bad: str = ""  # the first unreadable line: its number, kind and what was wrong
 
 
 def _flaser_angles(n: int) -> FloatArray:
@@ -183,6 +184,7 @@ def read_carmen(path: str | Path) -> CarmenLog:
         repaired_ranges=repaired,
         no_return_m=no_return,
         kinds=kinds,
+        first_bad=first_bad,
     )
 
 

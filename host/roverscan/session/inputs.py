@@ -53,6 +53,7 @@ class SlamInput:
     empty_scans: int = 0
     undecodable: int = 0
     read_warnings: list[str] = field(default_factory=list)  # the reader's (a truncated recording)
+    undecodable_first: str = ""  # the first line that could not be read, when the reader names it
 
     def warnings(self) -> list[str]:
         """One line per kind of problem cleaned away."""
@@ -68,7 +69,8 @@ class SlamInput:
         if self.empty_scans:
             lines.append(f"{self.path}: {self.empty_scans} scan(s) without a usable return (pose predicted)")
         if self.undecodable:
-            lines.append(f"{self.path}: {self.undecodable} message(s) or line(s) could not be read")
+            first = f"; first: {self.undecodable_first}" if self.undecodable_first else ""
+            lines.append(f"{self.path}: {self.undecodable} message(s) or line(s) could not be read{first}")
         return lines
 
 
@@ -118,6 +120,7 @@ def open_slam_input(path: str | Path, rover: str | None = None, scan_topic: str 
     reference = None
     mount = Mount()
     undecodable = repaired = 0
+    first_bad = ""
     if kind == "session":
         reader = SessionReader(path, allow_truncated=True)
         ids = reader.rover_ids
@@ -138,8 +141,10 @@ def open_slam_input(path: str | Path, rover: str | None = None, scan_topic: str 
         texts = carmen.stamp_texts
         reference = carmen.reference
         repaired = carmen.repaired_ranges
+        first_bad = carmen.first_bad
     result = _cleaned(kind, path, scans, texts, odometry, mount, reference, undecodable)
     result.repaired_ranges += repaired
+    result.undecodable_first = first_bad
     if kind == "session":
         result.read_warnings = list(reader.warnings)
     for line in result.warnings():

@@ -9,6 +9,7 @@ by the relative pose error of Kümmerle et al. 2009 over consecutive and loop pa
 
 from __future__ import annotations
 
+import logging
 import math
 import time
 import tracemalloc
@@ -91,9 +92,7 @@ def slam(
     loop_closure: Annotated[bool, typer.Option(help="Pose-graph back end with loop closure.")] = True,
 ) -> None:
     """Run the 2D SLAM on a recording and write its trajectory (and map)."""
-    data = open_slam_input(input, rover, scan_topic)
-    for line in data.warnings():
-        typer.echo(f"warning: {line}", err=True)
+    data = _open_input(input, rover, scan_topic)
     config = config_for(data).model_copy(update={"loop_closure": loop_closure})
     started = time.perf_counter()
     result = run_slam(data.scans, data.odometry if odometry else None, data.lidar_mount, config)
@@ -106,6 +105,20 @@ def slam(
         f"({len(data.scans) / max(elapsed, 1e-9):.0f}/s), "
         f"{len(result.keyframe_scans)} keyframes, {len(result.loop_closures)} loop closures -> {out}"
     )
+
+
+def _open_input(path: Path, rover: str | None = None, scan_topic: str | None = None) -> SlamInput:
+    """The input read and cleaned, its warnings printed one ``warning:`` line each on stderr. The
+    readers also log them (for callers of the library); with no handler configured the logging
+    module would print each a second time, so their loggers get one that drops them here."""
+    for name in ("roverscan.session.inputs", "roverscan.session.carmen"):
+        logger = logging.getLogger(name)
+        if not any(isinstance(h, logging.NullHandler) for h in logger.handlers):
+            logger.addHandler(logging.NullHandler())
+    data = open_slam_input(path, rover, scan_topic)
+    for line in data.warnings():
+        typer.echo(f"warning: {line}", err=True)
+    return data
 
 
 def _errors_line(
@@ -279,9 +292,7 @@ def bench_slam(
     The reference is a TUM file (--reference), else a CARMEN log's stored poses — except with
     --relations and --no-synthetic-odometry, where the relations alone are the reference (a raw
     log such as intel.clf stores uncorrected poses)."""
-    data = open_slam_input(log)
-    for line in data.warnings():
-        typer.echo(f"warning: {line}", err=True)
+    data = _open_input(log)
     stamps = np.array([s.stamp for s in data.scans])
     ref: NDArray[np.float64] | None = None
     if reference is not None:
