@@ -121,3 +121,29 @@ def test_a_jamb_face_seen_on_two_passes_is_placed_between_them() -> None:
     door = [Opening("door", 1.99, 2.9, 0.0, 2.1)]
     _refine_with_reveals(door, u, depth, z, WallParams(), np.ones(len(u), bool))
     assert abs(door[0].u_start_m - 2.0125) < 1e-9
+
+
+def test_a_door_s_width_is_taken_from_its_jambs_returns_of_one_revolution() -> None:
+    # A door 2.0-2.9 m along, its jambs swept by the horizontal lidar in five revolutions whose
+    # poses err along the wall by +-1.5 cm. The start jamb is seen in revolutions 0-2, the end
+    # jamb in 2-4: each face alone lands on its revolutions' errors (the width 2.8 cm short),
+    # while the two returns of revolution 2 share its error and give the width.
+    err = np.array([0.015, 0.014, -0.015, -0.014, 0.013])
+    start = [0, 1, 2]
+    end = [2, 3, 4]
+    u = np.concatenate([2.0 + err[start], 2.9 + err[end]])
+    t = np.concatenate([0.18 * np.array(start), 0.18 * np.array(end) + 0.02])
+    depth = np.array([0.05, 0.09, 0.12, 0.06, 0.1, 0.13])
+    z = np.full(len(u), 0.245)
+    precise = np.ones(len(u), bool)
+
+    def width(stamps: np.ndarray | None) -> float:
+        door = [Opening("door", 1.99, 2.89, 0.0, 2.1)]
+        _refine_with_reveals(door, u, depth, z, WallParams(), precise, stamps)
+        return door[0].width_m
+
+    assert abs(width(None) - 0.9) > 0.02  # the faces alone, as for a merged cloud without times
+    assert abs(width(t) - 0.9) < 1e-9
+    # Revolutions further apart than the pair window are not paired: the faces alone again.
+    apart = np.concatenate([0.18 * np.array(start), 0.18 * np.array(end) + 5.0])
+    assert abs(width(apart) - width(None)) < 1e-12

@@ -131,7 +131,12 @@ def write_survey_products(
         is_free = grid_free_test(grid.probabilities, grid.resolution, grid.origin)
         walls = (
             wall_segments(
-                points, segmentation, is_free=is_free, source=cloud.source, range_sigma=cloud.range_sigma_m
+                points,
+                segmentation,
+                is_free=is_free,
+                source=cloud.source,
+                range_sigma=cloud.range_sigma_m,
+                stamps=cloud.stamps,
             )
             if len(points)
             else []

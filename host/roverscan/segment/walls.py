@@ -73,6 +73,12 @@ class WallParams:
     row_reach_m: float = 0.15  # the row's returns are followed this far into the opening's box ...
     row_max_gap_m: float = 0.03  # ... while consecutive returns are no further apart than this
     jamb_precise_min_share: float = 0.3
+    # With the points' times: a door's width from pairs of precise jamb-face returns, one on each
+    # jamb, measured within this time of each other: in one revolution of the horizontal lidar
+    # (0.18 s at 5.5 Hz; both jambs 0.02 s apart), whose pose error along the wall (±1.5 cm from
+    # revolution to revolution under the SLAM) both then share ...
+    jamb_pair_window_s: float = 0.1
+    jamb_min_pairs: int = 1  # ... when at least this many such pairs exist
 
 
 @dataclass
@@ -364,6 +370,7 @@ def _refine_with_reveals(
     z: FloatArray,
     p: WallParams,
     precise: NDArray[np.bool_] | None = None,
+    stamps: FloatArray | None = None,
 ) -> None:
     """Heads and sills from the opening's own horizontal surfaces, where the lidars saw them.
 
@@ -373,8 +380,10 @@ def _refine_with_reveals(
     lowest face point above the opening lies below the head by the range noise (the extreme of
     many noisy samples: 3 to 5 cm on the corridor's windows). ``precise`` marks the points whose
     range σ is within ``jamb_max_sigma_m``; only they can place a door's jamb face.
+    ``stamps`` (the points' times) pair the precise returns of the two jambs: see ``_paired_width``.
     """
     for opening in openings:
+        found = (opening.u_start_m, opening.u_end_m)
         across = (u > opening.u_start_m + p.jamb_margin_m) & (u < opening.u_end_m - p.jamb_margin_m)
         inside = across & (depth > p.reveal_min_depth_m)
         head = z[inside & (np.abs(z - opening.head_m) < p.reveal_search_m)]
@@ -393,10 +402,38 @@ def _refine_with_reveals(
                         opening.u_start_m = face
                     else:
                         opening.u_end_m = face
+            if precise is not None and stamps is not None:
+                width = _paired_width(u[low], stamps[low], found, p)
+                if width is not None:
+                    centre = 0.5 * (opening.u_start_m + opening.u_end_m)
+                    opening.u_start_m, opening.u_end_m = centre - 0.5 * width, centre + 0.5 * width
         if opening.kind == "window":
             sill = z[inside & (np.abs(z - opening.sill_m) < p.reveal_search_m)]
             if sill.size >= p.reveal_min_points:
                 opening.sill_m = float(np.median(sill))
+
+
+def _paired_width(u: FloatArray, t: FloatArray, edges: tuple[float, float], p: WallParams) -> float | None:
+    """A door's width from its jambs' precise returns (``u`` along the wall, ``t`` their times)
+    near the jambs found first (``edges``): the median of the differences of every pair, one
+    return on each jamb, measured within ``jamb_pair_window_s`` of each other; None with fewer
+    than ``jamb_min_pairs`` pairs.
+
+    Each jamb face placed by itself carries the pose error of the scans that saw it: under the
+    SLAM the rover's position along the wall errs by ±1.5 cm from scan to scan, and a jamb seen
+    in two or three scans lands 2 cm off (corridor seeds 1 and 2: a door 2.1 / 2.2 cm too narrow),
+    or, with fewer than three precise returns, falls back to the row's innermost return, of
+    another pass. Returns measured a few scans apart share most of that error, and their
+    difference is the width.
+    """
+    start = np.abs(u - edges[0]) < p.reveal_search_m
+    end = np.abs(u - edges[1]) < p.reveal_search_m
+    if not start.any() or not end.any():
+        return None
+    close = np.abs(t[end][:, None] - t[start][None, :]) < p.jamb_pair_window_s
+    if np.count_nonzero(close) < p.jamb_min_pairs:
+        return None
+    return float(np.median((u[end][:, None] - u[start][None, :])[close]))
 
 
 FreeTest = Callable[[FloatArray], NDArray[np.bool_]]
@@ -443,6 +480,7 @@ def wall_segments(
     is_free: FreeTest | None = None,
     source: NDArray[np.uint8] | None = None,
     range_sigma: FloatArray | None = None,
+    stamps: FloatArray | None = None,
 ) -> list[WallSegment]:
     """The bounded wall faces of a segmentation, with their openings and thickness; see the module text.
 
@@ -450,7 +488,8 @@ def wall_segments(
     (``grid_free_test``); it tells each face's observed side. ``source`` (the cloud's
     ``PointSource`` per point) tells the horizontal lidar's row, whose innermost point beside an
     opening is its jamb. ``range_sigma`` (the cloud's datasheet range σ per point) keeps a door's
-    jamb face to the precise returns.
+    jamb face to the precise returns; with it, ``stamps`` (the points' times) measure a door's
+    width from pairs of its jambs' returns seen together.
     """
     p = params or WallParams()
     pts = np.asarray(points, dtype=np.float64)
@@ -510,8 +549,9 @@ def wall_segments(
                 near = (depth > 0.0) & (depth < p.max_thickness_m)
                 near &= np.abs(pts @ seg_u_axis - 0.5 * (seg_u.min() + seg_u.max())) < 0.5 * (u_max - u_min)
                 precise = None if precise_all is None else precise_all[near]
+                times = None if stamps is None else np.asarray(stamps)[near]
                 _refine_with_reveals(
-                    openings, pts[near] @ seg_u_axis, depth[near], pts[near, 2] - z0, p, precise
+                    openings, pts[near] @ seg_u_axis, depth[near], pts[near, 2] - z0, p, precise, times
                 )
             segments.append(
                 WallSegment(
