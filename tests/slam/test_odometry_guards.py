@@ -44,6 +44,23 @@ def test_innovation_nis_is_the_scan_only_pose_against_the_prediction() -> None:
     assert innovation_nis(error, omega, scan) == pytest.approx(expected, rel=1e-9)
 
 
+def test_innovation_nis_floors_a_degenerate_scan_as_its_eigen_decomposition_does() -> None:
+    rng = np.random.default_rng(4)
+    for k in range(200):
+        a = rng.normal(size=(3, 3))
+        scan = a @ a.T * 10.0 ** rng.uniform(-1, 5)
+        if k % 2:  # nearly free along one direction: the floor of 1e-6 of the largest applies
+            v = np.linalg.eigh(scan)[1]
+            scan = v @ np.diag([1e-9, 1.0, 3.0]) @ v.T * 1e4
+        b = rng.normal(size=(3, 3))
+        omega = b @ b.T
+        error = rng.normal(size=3) * 0.02
+        values, vectors = np.linalg.eigh(scan)
+        inverse = (vectors / np.maximum(values, max(values.max() * 1e-6, 1e-12))) @ vectors.T
+        expected = float(error @ (omega + omega @ inverse @ omega) @ error)
+        assert innovation_nis(error, omega, scan) == pytest.approx(expected, rel=1e-8)
+
+
 def test_the_odometry_scale_follows_the_innovations_and_never_drops_below_one() -> None:
     rng = np.random.default_rng(3)
     omega = np.diag([1 / 0.01**2, 1 / 0.01**2, 1 / 0.005**2])

@@ -496,6 +496,22 @@ def innovation_nis(error: FloatArray, prior_information: FloatArray, scan_inform
     prediction + I_s⁻¹(I_s + Ω) e (linearised), and this its χ² against the prediction with the
     covariance Ω⁻¹ + I_s⁻¹ — χ²(3) when both models hold. I_s's eigenvalues are floored at 1e-6 of
     its largest (a degenerate scan says nothing along its free direction)."""
+    # In Python floats with the adjugate where no eigenvalue can be under the floor (λmin ≥
+    # det / trace², λmax ≤ trace): one call per scan, and numpy's small-array calls cost ~30 µs.
+    (a, b, c), (_, d, e), (_, _, f) = np.asarray(scan_information, dtype=np.float64).tolist()
+    trace = a + d + f
+    adj = (d * f - e * e, c * e - b * f, b * e - c * d, a * f - c * c, b * c - a * e, a * d - b * b)
+    det = a * adj[0] + b * adj[1] + c * adj[2]
+    ex, ey, eh = np.asarray(error, dtype=np.float64).tolist()
+    rows = np.asarray(prior_information, dtype=np.float64).tolist()
+    g = [r[0] * ex + r[1] * ey + r[2] * eh for r in rows]  # Ω e
+    if trace > 0 and det > 1e-6 * trace**3 and trace > 1e-6:
+        ix, iy, ih = (
+            (adj[0] * g[0] + adj[1] * g[1] + adj[2] * g[2]) / det,
+            (adj[1] * g[0] + adj[3] * g[1] + adj[4] * g[2]) / det,
+            (adj[2] * g[0] + adj[4] * g[1] + adj[5] * g[2]) / det,
+        )
+        return ex * g[0] + ey * g[1] + eh * g[2] + g[0] * ix + g[1] * iy + g[2] * ih
     eigenvalues, vectors = np.linalg.eigh(scan_information)
     floor = max(float(eigenvalues.max()) * 1e-6, 1e-12)
     inverse = (vectors / np.maximum(eigenvalues, floor)) @ vectors.T
