@@ -5,10 +5,10 @@ odometry whose turns err far beyond the model."""
 from __future__ import annotations
 
 import math
-from pathlib import Path
 
 import numpy as np
 import pytest
+from shared_logs import shared_log
 from slam_synthetic import room_segments, static_pose, synthetic_scan
 from test_slam_matching import CONFIG, build_map
 
@@ -25,7 +25,7 @@ from roverscan.slam.evaluation import (
 )
 from roverscan.slam.pipeline import OdometryNoise, innovation_nis, prediction_search
 
-ACES = Path(__file__).resolve().parents[2].parent / "shared" / "datasets" / "aces-corrected.log.gz"
+ACES = shared_log("aces-corrected.log.gz")
 GUARDS_OFF = {
     "adaptive_odometry_noise": False,
     "prediction_search_m": None,

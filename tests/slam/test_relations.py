@@ -11,6 +11,7 @@ import numpy as np
 import pytest
 from rosbags.rosbag1 import Writer as Ros1Writer
 from rosbags.typesys import Stores, get_typestore
+from shared_logs import shared_log
 from slam_synthetic import room_segments, static_pose, synthetic_scan
 from test_slam_inputs import FIRST_NS, PERIOD_NS, laser_message, room_ranges
 from typer.testing import CliRunner, Result
@@ -29,7 +30,7 @@ from roverscan.slam.evaluation import (
     write_relations,
 )
 
-ACES = Path(__file__).resolve().parents[2].parent / "shared" / "datasets" / "aces-corrected.log.gz"
+ACES = shared_log("aces-corrected.log.gz")
 
 
 def moving_log(path: Path, count: int = 12) -> tuple[Path, np.ndarray, np.ndarray]:

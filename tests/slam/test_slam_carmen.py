@@ -10,6 +10,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from shared_logs import shared_log
 
 from roverscan.config.rover import Mount
 from roverscan.errors import RoverscanError
@@ -24,7 +25,7 @@ from roverscan.slam.evaluation import (
 )
 from roverscan.slam.pipeline import residual_sigma
 
-ACES = Path("/work/shared/datasets/aces-corrected.log.gz")
+ACES = shared_log("aces-corrected.log.gz")
 
 
 def flaser(
