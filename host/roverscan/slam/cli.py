@@ -183,11 +183,14 @@ def run_bench(
     stamps = np.array([s.stamp for s in data.scans])
     model = model or OdometryDriftModel()
     if reference is None and relations is None:
-        raise RoverscanError(f"{data.path}: nothing to score against (no reference poses, no relations)")
+        raise RoverscanError(
+            f"{data.path} carries no reference poses: give --relations FILE (relations of the Freiburg SLAM "
+            "evaluation set) or --reference TRAJ.tum"
+        )
     if synthetic_odometry and reference is None:
         raise RoverscanError(
-            f"{data.path}: synthetic odometry is made from reference poses, and there are none; "
-            "run with --no-synthetic-odometry to use the input's own odometry"
+            f"{data.path} carries no reference poses to synthesise odometry from: run with "
+            "--no-synthetic-odometry to use the log's own odometry, scored by --relations"
         )
     if synthetic_odometry:
         assert reference is not None
@@ -319,16 +322,6 @@ def bench_slam(
             )
         for line in report[1:]:
             typer.echo(line, err=True)
-    if ref is None and match is None:
-        raise RoverscanError(
-            f"{log} carries no reference poses: give --relations FILE (relations of the Freiburg SLAM "
-            "evaluation set) or --reference TRAJ.tum"
-        )
-    if synthetic_odometry and ref is None:
-        raise RoverscanError(
-            f"{log} carries no reference poses to synthesise odometry from: run with "
-            "--no-synthetic-odometry to use the log's own odometry, scored by --relations"
-        )
     config = config_for(data).model_copy(update={"loop_closure": loop_closure})
     model = OdometryDriftModel(seed=odometry_seed)
     _, lines = run_bench(data, ref, synthetic_odometry, memory, config, model, match)

@@ -175,8 +175,11 @@ def relative_pose_errors(
     if len(pairs) == 0:
         return np.zeros(0), np.zeros(0)
     i, j = pairs[:, 0], pairs[:, 1]
-    estimated = relative(poses[i], poses[j])
-    true = relative(reference[i], reference[j])
+    return _motion_errors(relative(reference[i], reference[j]), relative(poses[i], poses[j]))
+
+
+def _motion_errors(true: FloatArray, estimated: FloatArray) -> tuple[FloatArray, FloatArray]:
+    """Translation (m) and absolute rotation (rad) of δ ⊖ δ* for motions (P, 3) estimated and true."""
     error = relative(true, estimated)
     return np.hypot(error[:, 0], error[:, 1]), np.abs(wrap_angle(error[:, 2]))
 
@@ -360,5 +363,4 @@ def relation_errors(
     estimated = relative(
         poses_at_stamps(stamps, poses, match.first), poses_at_stamps(stamps, poses, match.second)
     )
-    error = relative(match.deltas, estimated)
-    return np.hypot(error[:, 0], error[:, 1]), np.abs(wrap_angle(error[:, 2]))
+    return _motion_errors(match.deltas, estimated)

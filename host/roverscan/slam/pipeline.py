@@ -533,7 +533,8 @@ def recover_poor_match(
 ) -> MatchResult:
     """``result``, or the match made again from the prediction search's best pose with the robust
     prior when ``result`` reads less than ``prediction_search_below`` × the median of the recent
-    scans' weighted mean occupancy on the finest level; the new match is kept if it reads 5 % more.
+    scans' weighted mean occupancy on the finest level (or ``turn_rad`` exceeds
+    ``prediction_search_turn_rad``); the new match is kept if it reads ``_RECOVERY_GAIN`` (20 %) more.
     ``recent_scores`` (the last 20) gets the kept match's reading."""
     assert config.prediction_search_below is not None
     weights = range_weights(scan.ranges[scan_points.beam_order], config.range_weight_m)
@@ -698,6 +699,9 @@ def run_slam(
     local_map = new_local_point_map(config, float(np.median([s.range_max for s in scans])))
     odometry_scale = new_odometry_scale(config, local_map)
     match_scores: list[float] = []
+    # With the recovery configured, the search and the robust prior are kept for the matches that
+    # need them (a poor match, or odometry that the scan contradicts).
+    recovery = config.prediction_search_m is not None and config.prediction_search_below is not None
     odometry_noise = (
         OdometryNoise(
             config.odometry_noise_window, config.odometry_noise_max_scale, config.odometry_noise_min_scale
@@ -734,9 +738,6 @@ def run_slam(
         # 3. Scan-to-map matching with the odometry prior.
         pose = predicted
         if k > 0 and len(points) >= _MIN_POINTS_TO_MATCH:
-            # With the recovery configured, the search and the robust prior are kept for the
-            # matches that need them (a poor match, or odometry that the scan contradicts).
-            recovery = config.prediction_search_m is not None and config.prediction_search_below is not None
             result = match_with_prior(
                 levels,
                 scan,
@@ -749,6 +750,15 @@ def run_slam(
                 robust=not recovery,
             )
             if recovery:
+                # A turn is checked only while the matches show odometry noisier than its model
+                # (κ² ≥ prediction_search_turn_min_noise): odometry that fits it turns as the
+                # matches do, and ACES's synthetic odometry turned > 10° before 234 of its 440
+                # scans (the searches cost 0.11 s of its ~0.96 s, the poses the same).
+                noisy = (
+                    odometry_noise is None
+                    or odometry_noise.estimate >= config.prediction_search_turn_min_noise
+                )
+                turn = abs(float(raw_increment[2])) if raw_increment is not None and noisy else 0.0
                 result = recover_poor_match(
                     levels,
                     scan,
@@ -759,17 +769,7 @@ def run_slam(
                     config,
                     result,
                     match_scores,
-                    # A turn is checked only while the matches show odometry noisier than its
-                    # model (κ² ≥ prediction_search_turn_min_noise): odometry that fits it turns
-                    # as the matches do, and ACES's synthetic odometry turned > 10° before 234 of
-                    # its 440 scans (the searches cost 0.11 s of its ~0.96 s, the poses the same).
-                    abs(float(raw_increment[2]))
-                    if raw_increment is not None
-                    and (
-                        odometry_noise is None
-                        or odometry_noise.estimate >= config.prediction_search_turn_min_noise
-                    )
-                    else 0.0,
+                    turn,
                 )
             twist = refit_motion(
                 poses[k - 1], result.pose, stamps[k] - stamps[k - 1], body_twist, scan.time_offsets, config
