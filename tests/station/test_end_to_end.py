@@ -47,8 +47,11 @@ def _wait_for(condition, timeout_s: float) -> None:  # type: ignore[no-untyped-d
         time.sleep(0.1)
 
 
-def _drive_forward(teleop: Teleop, steps: int, seconds: float) -> float:
-    """Step the selected rover's target up, drive, stop; the mean odometry speed over the last half."""
+def _drive_forward(teleop: Teleop, steps: int, seconds: float) -> tuple[float, float]:
+    """Step the selected rover's target up, drive, stop; the mean odometry speed over the last half
+    and the wall time from the first key to the stop (longer than ``seconds`` when this process is
+    starved on a loaded machine, and the rover drives for all of it)."""
+    started = time.monotonic()
     for _ in range(steps):
         assert teleop.handle_key("w") == "faster"
     time.sleep(seconds / 2)
@@ -59,7 +62,7 @@ def _drive_forward(teleop: Teleop, steps: int, seconds: float) -> float:
         assert wheel_speeds is not None
         speeds.append(wheel_speeds[0])
     assert teleop.handle_key(" ") == "stop"
-    return sum(speeds) / len(speeds)
+    return sum(speeds) / len(speeds), time.monotonic() - started
 
 
 def test_station_drives_watches_and_records_a_simulated_team(tmp_path: Path) -> None:
@@ -107,9 +110,9 @@ def test_station_drives_watches_and_records_a_simulated_team(tmp_path: Path) -> 
         _wait_for(lambda: all((session_dir / f"{r}.mcap").exists() for r in ("r1", "r2")), 60)
         time.sleep(2.0)  # both rovers standing and recorded: the SLAM has a start
 
-        speed_r1 = _drive_forward(teleop, 4, DRIVE_S)  # r1 at 0.2 m/s
+        speed_r1, drove_r1 = _drive_forward(teleop, 4, DRIVE_S)  # r1 at 0.2 m/s
         assert teleop.handle_key("tab") == "next" and teleop.selected == "r2"
-        speed_r2 = _drive_forward(teleop, 4, DRIVE_S)  # r2 at 0.2 m/s, r1 stands
+        speed_r2, drove_r2 = _drive_forward(teleop, 4, DRIVE_S)  # r2 at 0.2 m/s, r1 stands
         time.sleep(1.5)
 
         recorder.send_signal(signal.SIGINT)
@@ -143,20 +146,21 @@ def test_station_drives_watches_and_records_a_simulated_team(tmp_path: Path) -> 
             assert f"/{rover_id}/virtual_scan/minimum" in topics
 
         # The session holds both rovers; each drove, one after the other. (The distance is at most
-        # 0.2 m/s × DRIVE_S; on a loaded machine the simulated firmware runs behind real time and
-        # the rover covers less, so the lower bound only says that it drove.)
+        # 0.2 m/s × the drive's wall time, which a starved test process stretches past DRIVE_S; on a
+        # loaded machine the simulated firmware runs behind real time and the rover covers less, so
+        # the lower bound only says that it drove.)
         reader = SessionReader(session_dir)
         assert sorted(reader.rover_ids) == ["r1", "r2"]  # in the order their first samples arrived
-        for rover_id in ("r1", "r2"):
+        for rover_id, drove_s in (("r1", drove_r1), ("r2", drove_r2)):
             odometry = reader.streams(rover_id).odometry
             moved = math.hypot(odometry[-1].x - odometry[0].x, odometry[-1].y - odometry[0].y)
-            assert 0.1 < moved < 1.2 * 0.2 * DRIVE_S, (rover_id, moved)
+            assert 0.1 < moved < 1.2 * 0.2 * drove_s, (rover_id, moved, drove_s)
         # r1 moved during its own drive only and then stood while r2 drove. Judged on r1's own stamps:
         # the simulated firmware runs behind real time (seconds behind on a loaded machine), so its
         # stamps cannot be compared with the test's clock.
         r1_odometry = reader.streams("r1").odometry
         moving = [o.stamp for o in r1_odometry if abs(o.v) > 0]
-        assert moving and moving[-1] - moving[0] < DRIVE_S + 1.5, (moving[0], moving[-1])
+        assert moving and moving[-1] - moving[0] < drove_r1 + 1.5, (moving[0], moving[-1], drove_r1)
         r1_after = [o for o in r1_odometry if o.stamp > moving[-1]]
         assert len(r1_after) > 10 and r1_after[-1].stamp - r1_after[0].stamp > 0.5 * DRIVE_S
         assert math.hypot(r1_after[-1].x - r1_after[0].x, r1_after[-1].y - r1_after[0].y) < 0.02
@@ -182,7 +186,7 @@ def test_station_drives_watches_and_records_a_simulated_team(tmp_path: Path) -> 
         assert sorted(r["id"] for r in report["rovers"]) == ["r1", "r2"]
         for entry in report["rovers"]:
             assert entry["scans"] > 4 * (2 * DRIVE_S)  # 5.5 Hz for the whole recording
-            assert 0.1 < entry["distance_m"] < 1.5 * 0.2 * DRIVE_S
+            assert 0.1 < entry["distance_m"] < 1.5 * 0.2 * max(drove_r1, drove_r2)
         dimensions = {d["name"]: d["measured_m"] for d in report["dimensions"]}
         assert abs(dimensions["width"] - 2.5) < 0.1  # the corridor is 2.5 m wide
         assert abs(dimensions["height"] - 3.0) < 0.1  # and 3.0 m high
