@@ -371,6 +371,7 @@ def _refine_with_reveals(
     p: WallParams,
     precise: NDArray[np.bool_] | None = None,
     stamps: FloatArray | None = None,
+    rover: NDArray[np.uint8] | None = None,
 ) -> None:
     """Heads and sills from the opening's own horizontal surfaces, where the lidars saw them.
 
@@ -380,7 +381,8 @@ def _refine_with_reveals(
     lowest face point above the opening lies below the head by the range noise (the extreme of
     many noisy samples: 3 to 5 cm on the corridor's windows). ``precise`` marks the points whose
     range σ is within ``jamb_max_sigma_m``; only they can place a door's jamb face.
-    ``stamps`` (the points' times) pair the precise returns of the two jambs: see ``_paired_width``.
+    ``stamps`` (the points' times) pair the precise returns of the two jambs: see ``_paired_width``;
+    ``rover`` (which rover measured each point, a team's cloud) pairs only one rover's returns.
     """
     for opening in openings:
         found = (opening.u_start_m, opening.u_end_m)
@@ -403,7 +405,7 @@ def _refine_with_reveals(
                     else:
                         opening.u_end_m = face
             if precise is not None and stamps is not None:
-                width = _paired_width(u[low], stamps[low], found, p)
+                width = _paired_width(u[low], stamps[low], found, p, None if rover is None else rover[low])
                 if width is not None:
                     centre = 0.5 * (opening.u_start_m + opening.u_end_m)
                     opening.u_start_m, opening.u_end_m = centre - 0.5 * width, centre + 0.5 * width
@@ -413,11 +415,18 @@ def _refine_with_reveals(
                 opening.sill_m = float(np.median(sill))
 
 
-def _paired_width(u: FloatArray, t: FloatArray, edges: tuple[float, float], p: WallParams) -> float | None:
+def _paired_width(
+    u: FloatArray,
+    t: FloatArray,
+    edges: tuple[float, float],
+    p: WallParams,
+    rover: NDArray[np.uint8] | None = None,
+) -> float | None:
     """A door's width from its jambs' precise returns (``u`` along the wall, ``t`` their times)
     near the jambs found first (``edges``): the median of the differences of every pair, one
     return on each jamb, measured within ``jamb_pair_window_s`` of each other; None with fewer
-    than ``jamb_min_pairs`` pairs.
+    than ``jamb_min_pairs`` pairs. With ``rover`` (each return's rover) a pair is one rover's:
+    two rovers' times are on one clock, but returns of two rovers within 0.1 s share no pose.
 
     Each jamb face placed by itself carries the pose error of the scans that saw it: under the
     SLAM the rover's position along the wall errs by ±1.5 cm from scan to scan, and a jamb seen
@@ -431,6 +440,8 @@ def _paired_width(u: FloatArray, t: FloatArray, edges: tuple[float, float], p: W
     if not start.any() or not end.any():
         return None
     close = np.abs(t[end][:, None] - t[start][None, :]) < p.jamb_pair_window_s
+    if rover is not None:
+        close &= rover[end][:, None] == rover[start][None, :]
     if np.count_nonzero(close) < p.jamb_min_pairs:
         return None
     return float(np.median((u[end][:, None] - u[start][None, :])[close]))
@@ -481,6 +492,7 @@ def wall_segments(
     source: NDArray[np.uint8] | None = None,
     range_sigma: FloatArray | None = None,
     stamps: FloatArray | None = None,
+    rover: NDArray[np.uint8] | None = None,
 ) -> list[WallSegment]:
     """The bounded wall faces of a segmentation, with their openings and thickness; see the module text.
 
@@ -489,7 +501,8 @@ def wall_segments(
     ``PointSource`` per point) tells the horizontal lidar's row, whose innermost point beside an
     opening is its jamb. ``range_sigma`` (the cloud's datasheet range σ per point) keeps a door's
     jamb face to the precise returns; with it, ``stamps`` (the points' times) measure a door's
-    width from pairs of its jambs' returns seen together.
+    width from pairs of its jambs' returns seen together, by one rover where ``rover`` (the
+    cloud's rover per point, a team's cloud) tells them apart.
     """
     p = params or WallParams()
     pts = np.asarray(points, dtype=np.float64)
@@ -550,8 +563,9 @@ def wall_segments(
                 near &= np.abs(pts @ seg_u_axis - 0.5 * (seg_u.min() + seg_u.max())) < 0.5 * (u_max - u_min)
                 precise = None if precise_all is None else precise_all[near]
                 times = None if stamps is None else np.asarray(stamps)[near]
+                by = None if rover is None else np.asarray(rover)[near]
                 _refine_with_reveals(
-                    openings, pts[near] @ seg_u_axis, depth[near], pts[near, 2] - z0, p, precise, times
+                    openings, pts[near] @ seg_u_axis, depth[near], pts[near, 2] - z0, p, precise, times, by
                 )
             segments.append(
                 WallSegment(
