@@ -31,8 +31,14 @@ from roverscan.slam.evaluation import SICK_LOG_CONFIG, OdometryDriftModel, drift
 STAGES: tuple[tuple[Any, str, str], ...] = (
     (pipeline, "deskewed_returns", "returns into base_link"),
     (pipeline, "match_with_prior", "grid matching"),
+    (pipeline, "recover_poor_match", "guards: poor-match check"),
+    (pipeline, "prediction_search", "guards: prediction search"),
+    (pipeline.OdometryNoise, "observe", "guards: odometry noise"),
+    (pipeline, "refit_motion", "de-skew refit check"),
+    (pipeline.OdometryScale, "observe", "odometry scale"),
     (pipeline, "update_map", "front-end map updates"),
     (pipeline, "rebuilt_map", "map rebuilds"),
+    (backend.KeyframeGraph, "is_due", "keyframe due checks"),
     (backend.KeyframeGraph, "add", "keyframes"),
     (backend.KeyframeGraph, "close_loops", "loop search (own)"),
     (backend.KeyframeGraph, "_unclosed_path", "unclosed paths"),
@@ -46,6 +52,9 @@ STAGES: tuple[tuple[Any, str, str], ...] = (
 )
 
 
+FINAL_MAP = "final map (finest level)"
+
+
 class StageClock:
     """Exclusive CPU time and calls per stage, the wrappers installed on the stages' owners."""
 
@@ -56,6 +65,8 @@ class StageClock:
 
     def wrap(self, function: Callable[..., Any], label: str) -> Callable[..., Any]:
         def timed(*args: Any, **kwargs: Any) -> Any:
+            # The run's last rebuild (finest level only) is the map handed on, not the front end's.
+            stage = FINAL_MAP if label == "map rebuilds" and args[0].levels == 1 else label
             started = time.process_time()
             self._inner.append(0.0)
             try:
@@ -63,8 +74,8 @@ class StageClock:
             finally:
                 spent = time.process_time() - started
                 inner = self._inner.pop()
-                self.seconds[label] += spent - inner
-                self.calls[label] += 1
+                self.seconds[stage] += spent - inner
+                self.calls[stage] += 1
                 if self._inner:
                     self._inner[-1] += spent
 
@@ -81,13 +92,19 @@ def main() -> None:
     parser.add_argument("--odometry-seed", type=int, default=OdometryDriftModel().seed)
     parser.add_argument("--runs", type=int, default=3, help="timed runs after the warm-up run")
     args = parser.parse_args()
+    started = time.process_time()
     log = read_carmen(args.log)
+    reading = time.process_time() - started
+    started = time.process_time()
     stamps = np.array([s.stamp for s in log.scans])
     odometry = drifting_odometry(stamps, log.reference, OdometryDriftModel(seed=args.odometry_seed))
+    synthesis = time.process_time() - started
     clock = StageClock()
     for owner, name, label in STAGES:
         setattr(owner, name, clock.wrap(getattr(owner, name), label))
+    started = time.process_time()
     run_slam(log.scans, odometry, Mount(), SICK_LOG_CONFIG)  # warm-up: numba loads its kernels
+    first = time.process_time() - started
     totals = []
     per_stage: defaultdict[str, list[float]] = defaultdict(list)
     calls: Counter[str] = Counter()
@@ -96,7 +113,7 @@ def main() -> None:
         started = time.process_time()
         run_slam(log.scans, odometry, Mount(), SICK_LOG_CONFIG)
         totals.append(time.process_time() - started)
-        for _, _, label in STAGES:
+        for label in [label for _, _, label in STAGES] + [FINAL_MAP]:
             per_stage[label].append(clock.seconds[label])
         per_stage["rest"].append(totals[-1] - sum(clock.seconds.values()))
         calls = clock.calls.copy()
@@ -106,10 +123,15 @@ def main() -> None:
         f"{' / '.join(f'{t:.3f}' for t in totals)} s (median {total:.3f} s, "
         f"{len(log.scans) / total:.0f} scans/s)"
     )
+    print(
+        f"  once per process, not in the runs: reading the log {reading:.3f} s, synthesising the "
+        f"odometry {synthesis:.3f} s, the first run {first:.3f} s ({first - total:+.3f} s over a later "
+        "run: numba loading the compiled kernels and the first calls)"
+    )
     for label, values in sorted(per_stage.items(), key=lambda item: -float(np.median(item[1]))):
         median = float(np.median(values))
         count = f"{calls[label]:>5} calls" if label in calls else " " * 11
-        print(f"  {label:<26} {median:6.3f} s  {100 * median / total:5.1f} %  {count}")
+        print(f"  {label:<28} {median:6.3f} s  {100 * median / total:5.1f} %  {count}")
 
 
 if __name__ == "__main__":

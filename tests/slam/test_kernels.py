@@ -89,6 +89,39 @@ def test_map_update_of_all_levels_at_once_equals_level_by_level() -> None:
         assert np.abs(a.log_odds).max() > 1.0
 
 
+def test_the_reused_fan_mask_is_left_zero_and_gives_the_maps_of_fresh_masks(
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    """Each grid draws its fans into one buffer the compiled cell update leaves zero: the maps of
+    fans drawn one after the other (overlapping, different windows) are those of a fresh zeroed
+    mask per fan."""
+    config = SlamConfig()
+    scan = synthetic_scan(
+        room_segments(), static_pose(np.zeros(3)), 0.0, noise=0.003, rng=np.random.default_rng(6)
+    )
+    returns = scan_to_base(scan, np.zeros(3), 0.15, 12.0)
+    mount = np.array([0.1, 0.0, 0.0])
+    poses = [np.array([0.2, 0.1, 0.05]), np.array([1.5, -0.5, 1.2]), np.array([-3.0, 2.0, -2.5])]
+    reused = new_map_levels(config, (0.0, 0.0))
+    for pose in poses:
+        update_map(reused, pose, returns.points, returns.beam_order, returns.sample_count, mount)
+        for grid in reused:
+            assert len(grid._mask_buffer) > 0
+            assert not grid._mask_buffer.any()  # every word zero again, hit cells' marks too
+
+    def fresh(self: LogOddsGrid, rows: int, columns: int) -> np.ndarray:
+        return kernels.fan_mask(rows, columns)
+
+    monkeypatch.setattr(LogOddsGrid, "_fan_mask", fresh)
+    separate = new_map_levels(config, (0.0, 0.0))
+    for pose in poses:
+        update_map(separate, pose, returns.points, returns.beam_order, returns.sample_count, mount)
+    for a, b in zip(reused, separate, strict=True):
+        np.testing.assert_array_equal(a.log_odds, b.log_odds)
+        np.testing.assert_array_equal(a.probability, b.probability)
+        assert np.abs(a.log_odds).max() > 1.0
+
+
 def test_translation_constraint_equals_the_eigenvalues_of_the_schur_complement() -> None:
     rng = np.random.default_rng(5)
     for scale in (1e-3, 1.0, 1e4):

@@ -128,6 +128,7 @@ class LogOddsGrid:
         # every update, so the matcher's many reads cost no exponentials.
         self.probability = np.full((cells, cells), 0.5, dtype=np.float32)
         self._probability_deferred = False
+        self._mask_buffer = np.zeros(0, dtype=np.uint8)
         # Whether every probability is 1 / (1 + e^−l) of its log-odds computed in double precision
         # (after refresh_probability, until the next update, whose free cells follow from their
         # old probability instead).
@@ -199,6 +200,7 @@ class LogOddsGrid:
         _max_pool(fine.probability, grid.probability[inner], 0.5)
         grid._probability_deferred = False
         grid._probability_exact = True
+        grid._mask_buffer = np.zeros(0, dtype=np.uint8)
         return grid
 
     # --- reading (Kohlbrecher et al. 2011, eq. 1–3) ---
@@ -280,6 +282,16 @@ class LogOddsGrid:
         r_hi = math.ceil((float(upper[1]) - origin_y) / res) + 2
         return c_lo, r_lo, c_hi, r_hi
 
+    def _fan_mask(self, rows: int, columns: int) -> NDArray[np.uint8]:
+        """A zeroed mask for a fan's window, as :func:`kernels.fan_mask` makes one, but in the grid's
+        own buffer, used again fan after fan: the compiled cell update leaves every word of the mask
+        zero again (a fresh 0.1–1 MB mask per fan and level cost ~5–10 µs to allocate and zero)."""
+        width = (columns + 7) // 8 * 8
+        size = rows * width
+        if len(self._mask_buffer) < size:
+            self._mask_buffer = np.zeros(max(size, 2 * len(self._mask_buffer)), dtype=np.uint8)
+        return self._mask_buffer[:size].reshape(rows, width)
+
     def _apply_fan(
         self,
         mask: NDArray[np.uint8],
@@ -290,21 +302,25 @@ class LogOddsGrid:
     ) -> None:
         """Rasterise the fan polygon into ``mask`` (the window at r_lo, c_lo, its rows padded to a
         multiple of 8 cells: ``kernels.fan_mask``) and apply the free and occupied cells (compiled
-        path)."""
-        cv2.fillPoly(mask, [polygon], 1, lineType=cv2.LINE_8, shift=_POLY_SHIFT)
-        kernels.update_cells(
-            self.log_odds,
-            self.probability,
-            mask,
-            mask.view(np.uint64),
-            int(r_lo),
-            int(c_lo),
-            cells,
-            self.log_odds_free,
-            self.log_odds_occupied,
-            self.log_odds_limit,
-            not self._probability_deferred,
-        )
+        path). The cell update leaves the mask zero (:meth:`_fan_mask`'s buffer is used again)."""
+        try:
+            cv2.fillPoly(mask, [polygon], 1, lineType=cv2.LINE_8, shift=_POLY_SHIFT)
+            kernels.update_cells(
+                self.log_odds,
+                self.probability,
+                mask,
+                mask.view(np.uint64),
+                int(r_lo),
+                int(c_lo),
+                cells,
+                self.log_odds_free,
+                self.log_odds_occupied,
+                self.log_odds_limit,
+                not self._probability_deferred,
+            )
+        except BaseException:
+            mask[...] = 0  # the buffer stays zero for the next fan
+            raise
 
     @staticmethod
     def update_fans(
@@ -339,7 +355,7 @@ class LogOddsGrid:
             _POLY_SHIFT,
         )
         for k, (grid, (c_lo, r_lo, c_hi, r_hi)) in enumerate(zip(levels, windows, strict=True)):
-            grid._apply_fan(kernels.fan_mask(r_hi - r_lo, c_hi - c_lo), polygons[k], cells[k], r_lo, c_lo)
+            grid._apply_fan(grid._fan_mask(r_hi - r_lo, c_hi - c_lo), polygons[k], cells[k], r_lo, c_lo)
 
     @staticmethod
     def draw_fans(
@@ -392,7 +408,7 @@ class LogOddsGrid:
                     c_lo, r_lo, c_hi, r_hi = window_list[f][k]
                     grid._probability_exact = False
                     grid._apply_fan(
-                        kernels.fan_mask(r_hi - r_lo, c_hi - c_lo),
+                        grid._fan_mask(r_hi - r_lo, c_hi - c_lo),
                         polygons[k, p0:p1],
                         cells[k, a:b],
                         r_lo,
@@ -432,7 +448,7 @@ class LogOddsGrid:
         c_lo, r_lo, c_hi, r_hi = self._update_window(lower, upper)
         window = self.log_odds[r_lo:r_hi, c_lo:c_hi]
         if kernels.AVAILABLE:
-            mask = kernels.fan_mask(r_hi - r_lo, c_hi - c_lo)
+            mask = self._fan_mask(r_hi - r_lo, c_hi - c_lo)
             polygon, cells = kernels.fan_cells(
                 free_endpoints,
                 endpoints,

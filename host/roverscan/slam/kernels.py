@@ -288,7 +288,8 @@ def _update_cells(
 
     ``fan_words`` is ``fan`` seen as 64-bit words (its rows padded to a multiple of 8 cells,
     :func:`fan_mask`): a fan fills a minority of its box (an ACES corridor's 25 m fan ~15 %), and
-    the eight cells of a zero word are passed over in one test.
+    the eight cells of a zero word are passed over in one test. Every word is left zero (the
+    hit cells' marks included), so the caller can use the mask again for the next fan.
 
     A free cell's probability follows from its old one without an exponential: with p = 1/(1+e^−l),
     p' = 1/(1+e^−(l+l_free)) = p / (p + (1 − p)·e^−l_free) (the exponentials were ~⅓ of the
@@ -326,6 +327,7 @@ def _update_cells(
                     log_odds_row[col0 + j] = value
                     p = probability_row[col0 + j]
                     probability_row[col0 + j] = p / (p + (1.0 - p) * shrink)
+            words_row[w] = 0
 
 
 def _observed_log_odds(log_odds: NDArray[np.float32]) -> FloatArray:
@@ -1240,34 +1242,39 @@ def _correlation_peaks(
 
 
 if AVAILABLE:
-    # Compiled in dependency order: the level loop calls the compiled Hessian and wrap.
-    _hessian = njit(cache=True, nogil=True)(_hessian)
-    _pose_scores = njit(cache=True, nogil=True)(_pose_scores)
-    _wrap = njit(cache=True, nogil=True)(_wrap)
-    _gauss_newton_level = njit(cache=True, nogil=True)(_gauss_newton_level)
-    _match_levels = njit(cache=True, nogil=True)(_match_levels)
-    _update_cells = njit(cache=True, nogil=True)(_update_cells)
-    _max_pool = njit(cache=True, nogil=True)(_max_pool)
-    _observed_log_odds = njit(cache=True, nogil=True)(_observed_log_odds)
-    _place_probabilities = njit(cache=True, nogil=True)(_place_probabilities)
-    _beam_geometry = njit(cache=True, nogil=True)(_beam_geometry)
-    _fan_outline = njit(cache=True, nogil=True)(_fan_outline)
-    _scan_to_base = njit(cache=True, nogil=True)(_scan_to_base)
-    _facing_returns = njit(cache=True, nogil=True)(_facing_returns)
-    _deskew_by_velocity = njit(cache=True, nogil=True)(_deskew_by_velocity)
-    _box_around = njit(cache=True, nogil=True)(_box_around)
-    _fan_endpoints = njit(cache=True, nogil=True)(_fan_endpoints)
-    _fan_cells = njit(cache=True, nogil=True)(_fan_cells)
-    _fan_polygons = njit(cache=True, nogil=True)(_fan_polygons)
-    _fan_batch = njit(cache=True, nogil=True)(_fan_batch)
-    _nearest_in_cells = njit(cache=True, nogil=True)(_nearest_in_cells)
-    _point_to_line_normal_equations = njit(cache=True, nogil=True)(_point_to_line_normal_equations)
-    _refine_point_to_line = njit(cache=True, nogil=True)(_refine_point_to_line)
-    _nearest_in_sparse_cells = njit(cache=True, nogil=True)(_nearest_in_sparse_cells)
-    _loop_icp = njit(cache=True, nogil=True)(_loop_icp)
-    _point_image = njit(cache=True, nogil=True)(_point_image)
-    _cell_correlation = njit(cache=True, nogil=True)(_cell_correlation)
-    _correlation_peaks = njit(cache=True, nogil=True)(_correlation_peaks)
+    # Compiled in dependency order: the level loop calls the compiled Hessian and wrap. Every
+    # kernel of the SLAM uses numba's "numpy" error model: a division is compiled without
+    # Python's zero-divisor test and its ZeroDivisionError (a branch in every inner loop that
+    # divides); wherever a run did not raise before, the numbers are the same bit for bit.
+    _hessian = njit(cache=True, nogil=True, error_model="numpy")(_hessian)
+    _pose_scores = njit(cache=True, nogil=True, error_model="numpy")(_pose_scores)
+    _wrap = njit(cache=True, nogil=True, error_model="numpy")(_wrap)
+    _gauss_newton_level = njit(cache=True, nogil=True, error_model="numpy")(_gauss_newton_level)
+    _match_levels = njit(cache=True, nogil=True, error_model="numpy")(_match_levels)
+    _update_cells = njit(cache=True, nogil=True, error_model="numpy")(_update_cells)
+    _max_pool = njit(cache=True, nogil=True, error_model="numpy")(_max_pool)
+    _observed_log_odds = njit(cache=True, nogil=True, error_model="numpy")(_observed_log_odds)
+    _place_probabilities = njit(cache=True, nogil=True, error_model="numpy")(_place_probabilities)
+    _beam_geometry = njit(cache=True, nogil=True, error_model="numpy")(_beam_geometry)
+    _fan_outline = njit(cache=True, nogil=True, error_model="numpy")(_fan_outline)
+    _scan_to_base = njit(cache=True, nogil=True, error_model="numpy")(_scan_to_base)
+    _facing_returns = njit(cache=True, nogil=True, error_model="numpy")(_facing_returns)
+    _deskew_by_velocity = njit(cache=True, nogil=True, error_model="numpy")(_deskew_by_velocity)
+    _box_around = njit(cache=True, nogil=True, error_model="numpy")(_box_around)
+    _fan_endpoints = njit(cache=True, nogil=True, error_model="numpy")(_fan_endpoints)
+    _fan_cells = njit(cache=True, nogil=True, error_model="numpy")(_fan_cells)
+    _fan_polygons = njit(cache=True, nogil=True, error_model="numpy")(_fan_polygons)
+    _fan_batch = njit(cache=True, nogil=True, error_model="numpy")(_fan_batch)
+    _nearest_in_cells = njit(cache=True, nogil=True, error_model="numpy")(_nearest_in_cells)
+    _point_to_line_normal_equations = njit(cache=True, nogil=True, error_model="numpy")(
+        _point_to_line_normal_equations
+    )
+    _refine_point_to_line = njit(cache=True, nogil=True, error_model="numpy")(_refine_point_to_line)
+    _nearest_in_sparse_cells = njit(cache=True, nogil=True, error_model="numpy")(_nearest_in_sparse_cells)
+    _loop_icp = njit(cache=True, nogil=True, error_model="numpy")(_loop_icp)
+    _point_image = njit(cache=True, nogil=True, error_model="numpy")(_point_image)
+    _cell_correlation = njit(cache=True, nogil=True, error_model="numpy")(_cell_correlation)
+    _correlation_peaks = njit(cache=True, nogil=True, error_model="numpy")(_correlation_peaks)
 hessian_kernel = _hessian
 pose_scores = _pose_scores
 update_cells = _update_cells

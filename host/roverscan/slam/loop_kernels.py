@@ -310,12 +310,12 @@ def _cell_index(
 if AVAILABLE:
     from numba import njit
 
-    _scan_normals = njit(cache=True, nogil=True)(_scan_normals)
-    _unclosed_path = njit(cache=True, nogil=True)(_unclosed_path)
-    _gaussian_field = njit(cache=True, nogil=True)(_gaussian_field)
-    _nearest_k = njit(cache=True, nogil=True)(_nearest_k)
-    _submap_returns = njit(cache=True, nogil=True)(_submap_returns)
-    _cell_index = njit(cache=True, nogil=True)(_cell_index)
+    _scan_normals = njit(cache=True, nogil=True, error_model="numpy")(_scan_normals)
+    _unclosed_path = njit(cache=True, nogil=True, error_model="numpy")(_unclosed_path)
+    _gaussian_field = njit(cache=True, nogil=True, error_model="numpy")(_gaussian_field)
+    _nearest_k = njit(cache=True, nogil=True, error_model="numpy")(_nearest_k)
+    _submap_returns = njit(cache=True, nogil=True, error_model="numpy")(_submap_returns)
+    _cell_index = njit(cache=True, nogil=True, error_model="numpy")(_cell_index)
 
 scan_normals = _scan_normals
 unclosed_path = _unclosed_path

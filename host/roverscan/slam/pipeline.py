@@ -13,6 +13,7 @@ from __future__ import annotations
 import statistics
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
+from types import EllipsisType
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -132,6 +133,11 @@ def range_weights(ranges: FloatArray, half_weight_range_m: float | None) -> Floa
     if half_weight_range_m is None:
         return None
     return 1.0 / (1.0 + (ranges / half_weight_range_m) ** 2)
+
+
+def scan_weights(scan: LaserScan, scan_points: ScanPoints, config: SlamConfig) -> FloatArray | None:
+    """The grid match's :func:`range_weights` of a scan's usable returns (in ``scan_points``' order)."""
+    return range_weights(scan.ranges[scan_points.beam_order], config.range_weight_m)
 
 
 class _BeamSpacingMemo:
@@ -351,13 +357,16 @@ def match_with_prior(
     start: FloatArray | None = None,
     search: bool | None = None,
     robust: bool | None = None,
+    weights: FloatArray | EllipsisType | None = ...,
 ) -> MatchResult:
     """Scan-to-map matching from the prediction (or from ``start``), with the odometry prior at
     the prediction when it has information (Hector eq. 4–11), far returns down-weighted. With
     ``search`` it starts from :func:`prediction_search`'s pose (when ``prediction_search_m`` is
     set and no ``start`` is given); with ``robust`` a match that ends χ² > c² from the prediction
-    is made again with the prior's information × 1 / (1 + χ²/c²) (``robust_odometry_prior`` c)."""
-    weights = range_weights(scan.ranges[scan_points.beam_order], config.range_weight_m)
+    is made again with the prior's information × 1 / (1 + χ²/c²) (``robust_odometry_prior`` c).
+    ``weights``: the returns' :func:`scan_weights` when the caller has them already."""
+    if isinstance(weights, EllipsisType):
+        weights = scan_weights(scan, scan_points, config)
     # By default the prediction search and the robust prior run on every match unless they are
     # kept for recovering poor matches (prediction_search_below, run_slam's recover_poor_match).
     if search is None:
@@ -530,14 +539,17 @@ def recover_poor_match(
     result: MatchResult,
     recent_scores: list[float],
     turn_rad: float = 0.0,
+    weights: FloatArray | EllipsisType | None = ...,
 ) -> MatchResult:
     """``result``, or the match made again from the prediction search's best pose with the robust
     prior when ``result`` reads less than ``prediction_search_below`` × the median of the recent
     scans' weighted mean occupancy on the finest level (or ``turn_rad`` exceeds
     ``prediction_search_turn_rad``); the new match is kept if it reads ``_RECOVERY_GAIN`` (20 %) more.
-    ``recent_scores`` (the last 20) gets the kept match's reading."""
+    ``recent_scores`` (the last 20) gets the kept match's reading; ``weights`` as for
+    :func:`match_with_prior`."""
     assert config.prediction_search_below is not None
-    weights = range_weights(scan.ranges[scan_points.beam_order], config.range_weight_m)
+    if isinstance(weights, EllipsisType):
+        weights = scan_weights(scan, scan_points, config)
     w = np.ones(len(points)) if weights is None else weights
     total = float(w.sum())
 
@@ -558,7 +570,17 @@ def recover_poor_match(
         # coarsest level (in a turn the match mostly stands, and the re-match costs a match).
         if coarse[1] > coarse[0]:
             again = match_with_prior(
-                levels, scan, scan_points, points, predicted, prior_information, config, start, False, True
+                levels,
+                scan,
+                scan_points,
+                points,
+                predicted,
+                prior_information,
+                config,
+                start,
+                False,
+                True,
+                weights,
             )
             again_value = score(again.pose)
             if again_value > value * _RECOVERY_GAIN:
@@ -738,6 +760,9 @@ def run_slam(
         # 3. Scan-to-map matching with the odometry prior.
         pose = predicted
         if k > 0 and len(points) >= _MIN_POINTS_TO_MATCH:
+            # The returns' range weights once for the scan's matches (the de-skew again below
+            # keeps the returns' order).
+            weights = scan_weights(scan, scan_points, config)
             result = match_with_prior(
                 levels,
                 scan,
@@ -748,6 +773,7 @@ def run_slam(
                 config,
                 search=not recovery,
                 robust=not recovery,
+                weights=weights,
             )
             if recovery:
                 # A turn is checked only while the matches show odometry noisier than its model
@@ -770,6 +796,7 @@ def run_slam(
                     result,
                     match_scores,
                     turn,
+                    weights,
                 )
             twist = refit_motion(
                 poses[k - 1], result.pose, stamps[k] - stamps[k - 1], body_twist, scan.time_offsets, config
@@ -788,6 +815,7 @@ def run_slam(
                     config,
                     result.pose,
                     robust=not recovery,
+                    weights=weights,
                 )
             if odometry_noise is not None and prior_information is not None:
                 error = result.pose - predicted

@@ -134,8 +134,8 @@ def _errors_and_jacobians(
 if AVAILABLE:
     from numba import njit
 
-    _normal_equations = njit(cache=True, nogil=True)(_normal_equations)
-    _errors_and_jacobians = njit(cache=True, nogil=True)(_errors_and_jacobians)
+    _normal_equations = njit(cache=True, nogil=True, error_model="numpy")(_normal_equations)
+    _errors_and_jacobians = njit(cache=True, nogil=True, error_model="numpy")(_errors_and_jacobians)
 
 normal_equations = _normal_equations
 errors_and_jacobians = _errors_and_jacobians

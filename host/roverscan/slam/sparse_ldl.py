@@ -145,9 +145,9 @@ def _solve(
 if AVAILABLE:
     from numba import njit
 
-    _symbolic = njit(cache=True, nogil=True)(_symbolic)
-    _numeric = njit(cache=True, nogil=True)(_numeric)
-    _solve = njit(cache=True, nogil=True)(_solve)
+    _symbolic = njit(cache=True, nogil=True, error_model="numpy")(_symbolic)
+    _numeric = njit(cache=True, nogil=True, error_model="numpy")(_numeric)
+    _solve = njit(cache=True, nogil=True, error_model="numpy")(_solve)
 
 
 class SparseLDL:
