@@ -110,12 +110,47 @@ def test_values_are_averaged_over_the_same_voxels_as_the_points() -> None:
 
 
 def test_merge_weights_points_by_the_samples_behind_them() -> None:
-    a = Cloud(np.array([[0.002, 0.0, 0.0]]), np.zeros(1, np.uint8), np.array([3]), 0.02, 3)
-    b = Cloud(np.array([[0.010, 0.0, 0.0]]), np.zeros(1, np.uint8), np.array([1]), 0.02, 1)
-    merged = merge_clouds([a, b])
+    a = Cloud(
+        np.array([[0.002, 0.0, 0.0], [0.010, 0.0, 0.0]]), np.zeros(2, np.uint8), np.array([3, 1]), 0.0, 4
+    )
+    merged = merge_clouds([a], voxel_m=0.02)
     # (3 × 0.002 + 1 × 0.010) / 4 = 0.004, standing for 4 samples.
     np.testing.assert_allclose(merged.points, [[0.004, 0.0, 0.0]], atol=1e-12)
     assert merged.sample_counts.tolist() == [4]
+    assert merged.rover is None  # one cloud: one rover's
+
+
+def test_merge_averages_no_voxel_across_rovers_and_keeps_each_points_time_and_rover() -> None:
+    def cloud(x: list[float], t: list[float]) -> Cloud:
+        n = len(x)
+        points = np.column_stack([x, np.zeros(n), np.zeros(n)])
+        sigma = np.full(n, 0.001)
+        return Cloud(points, np.zeros(n, np.uint8), np.ones(n, np.int64), 0.02, n, None, sigma, np.array(t))
+
+    a = cloud([0.002, 0.010], [100.0, 102.0])  # one voxel: averaged
+    b = cloud([0.006, 0.5], [100.05, 300.0])  # beside a's voxel mates, measured by another rover
+    merged = merge_clouds([a, b])
+    assert merged.rover is not None and merged.stamps is not None
+    order = np.argsort(merged.points[:, 0])
+    np.testing.assert_allclose(merged.points[order, 0], [0.006, 0.006, 0.5], atol=1e-12)
+    assert merged.rover[order].tolist() == [0, 1, 1] or merged.rover[order].tolist() == [1, 0, 1]
+    by_rover = {
+        int(r): float(t)
+        for r, t, x in zip(merged.rover, merged.stamps, merged.points[:, 0], strict=True)
+        if x < 0.1
+    }
+    assert by_rover == pytest.approx({0: 101.0, 1: 100.05})
+    assert merged.raw_samples == 4 and merged.sample_counts.sum() == 4
+    # The rover index follows the points through a selection, and is dropped with replaced points.
+    picked = merged.select(merged.rover == 1)
+    assert picked.rover is not None and picked.rover.tolist() == [1, 1]
+    assert (
+        Cloud(merged.points[:1], merged.source[:1], merged.sample_counts[:1], rover=merged.rover).rover
+        is None
+    )
+    # A cloud without times merges into one without times; the rover index is still there.
+    untimed = merge_clouds([a, Cloud.from_points(np.array([[1.0, 0.0, 0.0]]))])
+    assert untimed.stamps is None and untimed.rover is not None and untimed.rover.tolist() == [0, 1]
 
 
 def test_ply_round_trip(tmp_path: Path) -> None:

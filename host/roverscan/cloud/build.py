@@ -93,6 +93,9 @@ class Cloud:
     # (N,) the mean time (s) of the samples behind each point, or None when not known: a
     # trajectory corrected after the cloud was built moves each point by its correction then.
     stamps: FloatArray | None = None
+    # (N,) which rover measured each point, an index into the clouds a team's cloud was merged
+    # from (``merge_clouds``), or None for one rover's cloud: a point's time is that rover's.
+    rover: NDArray[np.uint8] | None = None
 
     def __post_init__(self) -> None:
         if self.points.ndim != 2 or self.points.shape[1] != 3:
@@ -106,6 +109,8 @@ class Cloud:
             self.range_sigma_m = None
         if self.stamps is not None and self.stamps.shape != (len(self.points),):
             self.stamps = None
+        if self.rover is not None and self.rover.shape != (len(self.points),):
+            self.rover = None
 
     def __len__(self) -> int:
         return len(self.points)
@@ -131,6 +136,7 @@ class Cloud:
             None if self.view is None else self.view[mask],
             None if self.range_sigma_m is None else self.range_sigma_m[mask],
             None if self.stamps is None else self.stamps[mask],
+            None if self.rover is None else self.rover[mask],
         )
 
     @property
@@ -328,34 +334,77 @@ def build_cloud(
 
 
 def merge_clouds(clouds: Sequence[Cloud], voxel_m: float | None = None) -> Cloud:
-    """Concatenate clouds already in one map frame, downsampling again at ``voxel_m``.
+    """Concatenate clouds already in one map frame, each one downsampled again by itself at
+    ``voxel_m`` (no voxel averages points of two clouds), with each point's ``rover``: the
+    index of the cloud it came from.
 
-    ``voxel_m`` defaults to the largest voxel size of the inputs; 0 keeps every point.
+    Every point keeps its time (``stamps``, when every cloud has them) and its rover, so a point's
+    time means one rover's pose at that time: what corrects a stretch of one rover's track or pairs
+    two returns of one revolution can tell the rovers apart. ``voxel_m`` defaults to the largest
+    voxel size of the inputs; 0 keeps every point. One cloud is returned as a one-rover cloud
+    (``rover`` None).
     """
     if not clouds:
         raise RoverscanError("no clouds to merge")
     voxel = max(c.voxel_m for c in clouds) if voxel_m is None else voxel_m
-    points = np.concatenate([c.points for c in clouds])
-    source = np.concatenate([c.source for c in clouds])
-    counts = np.concatenate([c.sample_counts for c in clouds])
-    raw = sum(c.raw_samples for c in clouds)
-    views = [c.view for c in clouds]
-    view = None if any(v is None for v in views) else np.concatenate([v for v in views if v is not None])
-    sigma_parts = [c.range_sigma_m for c in clouds]
-    sigma = (
+    if len(clouds) > np.iinfo(np.uint8).max + 1:
+        raise RoverscanError(f"cannot merge {len(clouds)} clouds: at most 256 rovers")
+    has_view = all(c.view is not None for c in clouds)
+    has_sigma = all(c.range_sigma_m is not None for c in clouds)
+    has_stamps = all(c.stamps is not None for c in clouds)
+    # Times relative to the earliest keep their means' precision.
+    t0 = min((float(c.stamps.min()) for c in clouds if c.stamps is not None and len(c.stamps)), default=0.0)
+    parts: list[Cloud] = []
+    for cloud in clouds:
+        values = [
+            v
+            for v, wanted in (
+                (cloud.view, has_view),
+                (None if cloud.range_sigma_m is None else cloud.range_sigma_m[:, None], has_sigma),
+                (None if cloud.stamps is None else cloud.stamps[:, None] - t0, has_stamps),
+            )
+            if wanted and v is not None
+        ]
+        if voxel <= 0 or len(cloud.points) == 0:
+            points, src, counts = cloud.points, cloud.source, cloud.sample_counts
+            means = np.hstack(values) if values else np.zeros((len(points), 0))
+        elif values:
+            points, src, counts, means = voxel_downsample_with_values(
+                cloud.points, cloud.source, voxel, np.hstack(values), weights=cloud.sample_counts
+            )
+        else:
+            points, src, counts = voxel_downsample(
+                cloud.points, cloud.source, voxel, weights=cloud.sample_counts
+            )
+            means = np.zeros((len(points), 0))
+        k = 3 if has_view else 0
+        parts.append(
+            Cloud(
+                points,
+                src,
+                counts,
+                voxel if voxel > 0 else 0.0,
+                cloud.raw_samples,
+                means[:, :3] if has_view else None,
+                means[:, k] if has_sigma else None,
+                means[:, -1] + t0 if has_stamps else None,
+            )
+        )
+    rover = (
         None
-        if any(s is None for s in sigma_parts)
-        else np.concatenate([s for s in sigma_parts if s is not None])
+        if len(clouds) == 1
+        else np.repeat(np.arange(len(parts), dtype=np.uint8), [len(c.points) for c in parts])
     )
-    if voxel <= 0 or len(points) == 0:
-        return Cloud(points, source, counts, 0.0, raw, view, sigma)
-    values = [v for v in (view, None if sigma is None else sigma[:, None]) if v is not None]
-    if not values:
-        merged, src, merged_counts = voxel_downsample(points, source, voxel, weights=counts)
-        return Cloud(merged, src, merged_counts, voxel, raw)
-    merged, src, merged_counts, means = voxel_downsample_with_values(
-        points, source, voxel, np.hstack(values), weights=counts
+    return Cloud(
+        np.concatenate([c.points for c in parts]),
+        np.concatenate([c.source for c in parts]),
+        np.concatenate([c.sample_counts for c in parts]),
+        voxel if voxel > 0 else 0.0,
+        sum(c.raw_samples for c in clouds),
+        np.concatenate([c.view for c in parts if c.view is not None]) if has_view else None,
+        np.concatenate([c.range_sigma_m for c in parts if c.range_sigma_m is not None])
+        if has_sigma
+        else None,
+        np.concatenate([c.stamps for c in parts if c.stamps is not None]) if has_stamps else None,
+        rover,
     )
-    merged_view = means[:, :3] if view is not None else None
-    merged_sigma = means[:, -1] if sigma is not None else None
-    return Cloud(merged, src, merged_counts, voxel, raw, merged_view, merged_sigma)

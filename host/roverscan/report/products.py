@@ -19,7 +19,7 @@ from roverscan.progress import ProgressCallback
 
 if TYPE_CHECKING:
     from roverscan.cloud.build import Cloud
-    from roverscan.cloud.denoise import DenoiseResult
+    from roverscan.cloud.denoise import AlignResult, DenoiseResult
     from roverscan.process import StageTimer, SurveyMap
     from roverscan.segment.planes import Segmentation
 
@@ -51,10 +51,58 @@ def wall_range_noise(cloud: Cloud, segmentation: Segmentation) -> dict[str, floa
     return {"wall_range_noise_rms_m": round(float(np.sqrt(np.mean(across**2))), 5)}
 
 
+# Whether a team's cloud (``Cloud.rover`` set) has each rover's track stretches corrected against
+# the wall planes before the surface filter, and its doors measured from one revolution's jamb
+# pairs, as one rover's cloud has.
+TEAM_ALIGN_TO_PLANES = True
+TEAM_PAIRED_DOOR_WIDTHS = True
+
+
+def _align_each_rover(
+    cloud: Cloud,
+    labels: np.ndarray,
+    normals: np.ndarray,
+    offsets: np.ndarray,
+    walls: np.ndarray,
+) -> AlignResult:
+    """``align_to_planes`` of the cloud, each rover's points by themselves (one call for one
+    rover's cloud); the figures of the result are over every rover's points and segments."""
+    from roverscan.cloud.denoise import AlignResult, align_to_planes
+
+    assert cloud.stamps is not None and cloud.range_sigma_m is not None
+    if cloud.rover is None:
+        return align_to_planes(
+            cloud.points, labels, normals, offsets, cloud.range_sigma_m, cloud.stamps, walls
+        )
+    out = cloud.points.copy()
+    segments, shift_sq, heading_sq = 0, 0.0, 0.0
+    for r in np.unique(cloud.rover):
+        idx = np.flatnonzero(cloud.rover == r)
+        part = align_to_planes(
+            cloud.points[idx],
+            labels[idx],
+            normals,
+            offsets,
+            cloud.range_sigma_m[idx],
+            cloud.stamps[idx],
+            walls,
+        )
+        out[idx] = part.points
+        segments += part.segments
+        shift_sq += part.shift_rms_m**2 * len(idx)
+        heading_sq += part.heading_rms_deg**2 * part.segments
+    return AlignResult(
+        out,
+        segments,
+        math.sqrt(shift_sq / max(len(out), 1)),
+        math.sqrt(heading_sq / segments) if segments else 0.0,
+    )
+
+
 def denoise_cloud(cloud: Cloud, segmentation: Segmentation) -> DenoiseResult:
     """The cloud's points with the range noise of every wall, floor and ceiling averaged out
     along the surface (``roverscan.cloud.denoise``); needs the cloud's range σ."""
-    from roverscan.cloud.denoise import align_to_planes, denoise_surfaces
+    from roverscan.cloud.denoise import denoise_surfaces
     from roverscan.segment.planes import PlaneKind
 
     if cloud.range_sigma_m is None:
@@ -64,15 +112,13 @@ def denoise_cloud(cloud: Cloud, segmentation: Segmentation) -> DenoiseResult:
     normals = np.array([p.normal for p in segmentation.planes])
     offsets = np.array([p.offset_m for p in segmentation.planes])
     aligned = None
-    if cloud.stamps is not None:
-        # One rover's cloud (a merged one carries no times): each stretch of its track corrected
-        # against the wall planes first.
+    if cloud.stamps is not None and (cloud.rover is None or TEAM_ALIGN_TO_PLANES):
+        # Each stretch of a rover's track corrected against the wall planes first; in a team's
+        # cloud each rover's points by themselves (a stretch is one rover's).
         walls = np.array(
             [i for i, p in enumerate(segmentation.planes) if p.kind == PlaneKind.WALL], dtype=np.int64
         )
-        aligned = align_to_planes(
-            cloud.points, segmentation.labels, normals, offsets, cloud.range_sigma_m, cloud.stamps, walls
-        )
+        aligned = _align_each_rover(cloud, segmentation.labels, normals, offsets, walls)
     result = denoise_surfaces(
         cloud.points if aligned is None else aligned.points,
         segmentation.labels,
@@ -136,7 +182,8 @@ def write_survey_products(
                 is_free=is_free,
                 source=cloud.source,
                 range_sigma=cloud.range_sigma_m,
-                stamps=cloud.stamps,
+                stamps=cloud.stamps if cloud.rover is None or TEAM_PAIRED_DOOR_WIDTHS else None,
+                rover=cloud.rover,
             )
             if len(points)
             else []

@@ -431,6 +431,7 @@ def rebuilt_cloud(rover: RoverMap, joint: JointGraph, placement: FloatArray) -> 
         view,
         cloud.range_sigma_m,
         cloud.stamps,
+        cloud.rover,
     )
     joint.rebuilt_clouds[rover.rover_id] = moved
     return moved

@@ -116,7 +116,15 @@ def transform_cloud(cloud: Cloud, pose: FloatArray) -> Cloud:
     view = None if cloud.view is None else cloud.view @ rotation.T
     sigma = None if cloud.range_sigma_m is None else cloud.range_sigma_m.copy()  # ranges do not change
     return Cloud(
-        points, cloud.source.copy(), cloud.sample_counts.copy(), cloud.voxel_m, cloud.raw_samples, view, sigma
+        points,
+        cloud.source.copy(),
+        cloud.sample_counts.copy(),
+        cloud.voxel_m,
+        cloud.raw_samples,
+        view,
+        sigma,
+        None if cloud.stamps is None else cloud.stamps.copy(),  # moving a point keeps its time
+        None if cloud.rover is None else cloud.rover.copy(),
     )
 
 
