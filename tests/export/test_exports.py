@@ -59,8 +59,12 @@ def test_e57_writer_failure_is_a_roverscan_error() -> None:
     """libE57's exception (not an OSError) becomes one line naming the file, so the products
     record it under not_produced instead of ending the processing with a traceback."""
     points, rgb, _ = _cloud(10)
-    with pytest.raises(RoverscanError, match=r"/proc/roverscan-test\.e57: the E57 writer failed"):
+    with pytest.raises(RoverscanError, match=r"/proc/roverscan-test\.e57: the E57 writer failed") as failed:
         write_e57(Path("/proc/roverscan-test.e57"), points, rgb)
+    # libE57's debug dump (its source files and line numbers) is left out; the OS error is kept.
+    message = str(failed.value)
+    assert "Debug info" not in message and ".cpp" not in message, message
+    assert message.endswith("(open() failed (ErrorOpenFailed): No such file or directory)"), message
 
 
 def test_ifc_walls_openings_and_spaces_match_the_measurements(tmp_path: Path) -> None:

@@ -103,5 +103,17 @@ def write_e57(path: Path, points: FloatArray, rgb: NDArray[np.uint8], name: str 
             e57.close()
     except pye57.libe57.E57Exception as exc:
         # libE57's own exception derives from Exception only: named here with the file it concerns.
-        raise RoverscanError(f"{path}: the E57 writer failed ({exc})") from None
+        raise RoverscanError(f"{path}: the E57 writer failed ({_e57_reason(str(exc))})") from None
     return path
+
+
+def _e57_reason(message: str) -> str:
+    """libE57's message without its debug dump: the failure and, when it names one, the OS error
+    (``open() failed (ErrorOpenFailed) **** Got an e57 exception: ... error='No such file or
+    directory' ... CheckedFile.cpp(265) ...`` → ``open() failed (ErrorOpenFailed): No such file or
+    directory``)."""
+    import re
+
+    reason = " ".join(re.split(r"\s*\*{4}", message)[0].split()) or " ".join(message.split())
+    os_error = re.search(r"error='([^']*)'", message)
+    return f"{reason}: {os_error.group(1)}" if os_error else reason
