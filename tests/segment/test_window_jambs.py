@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from roverscan.segment.walls import Opening, WallParams, _find_openings, _refine_with_reveals
+from roverscan.segment.walls import Opening, WallParams, _find_openings, _line_ids, _refine_with_reveals
 
 SPACING = 0.045  # vertical scan lines along the wall at 0.25 m/s and 5.5 Hz
 
@@ -147,3 +147,72 @@ def test_a_door_s_width_is_taken_from_its_jambs_returns_of_one_revolution() -> N
     # Revolutions further apart than the pair window are not paired: the faces alone again.
     apart = np.concatenate([0.18 * np.array(start), 0.18 * np.array(end) + 5.0])
     assert abs(width(apart) - width(None)) < 1e-12
+
+
+def swept_wall(
+    phase: float, speed: float = 0.25, window: tuple[float, float] = (2.0, 3.5), t0: float = 0.0
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Points (u, z) and times of a 6 m × 3 m wall face swept by the vertical lidar from a rover
+    driving along it at ``speed`` (one line a revolution, 5.5 Hz; each line swept bottom to top in
+    0.04 s, so slanted along the wall by the motion), a window over ``window`` with sill 0.9 m
+    and head 2.1 m."""
+    period = 1.0 / 5.5
+    starts = np.arange(phase, 6.0, abs(speed) * period)
+    z = np.arange(0.0, 3.0, 0.01)
+    t = t0 + (starts[:, None] - phase) / abs(speed) + 0.04 * z[None, :] / 3.0
+    u = (starts[:, None] + np.sign(speed) * abs(speed) * 0.04 * z[None, :] / 3.0).ravel()
+    z = np.broadcast_to(z, (len(starts), len(z))).ravel()
+    t = t.ravel()
+    in_window = (u > window[0]) & (u < window[1]) & (z > 0.9) & (z < 2.1)
+    return u[~in_window], z[~in_window], t[~in_window]
+
+
+def window_by_lines(u: np.ndarray, z: np.ndarray, t: np.ndarray) -> Opening:
+    p = WallParams()
+    (window,) = _find_openings(u, z, float(u.min()), 0.0, 3.0, p, lines=_line_ids(t, p.line_gap_s))
+    assert window.kind == "window"
+    return window
+
+
+def test_line_ids_split_runs_of_times() -> None:
+    t = np.array([0.30, 0.0, 0.01, 0.02, 0.31, 0.70])
+    assert list(_line_ids(t, 0.05)) == [0.30, 0.0, 0.0, 0.0, 0.30, 0.70]
+    assert _line_ids(np.zeros(0), 0.05).size == 0
+
+
+def test_window_jambs_from_timed_lines_are_centred_and_within_half_a_spacing() -> None:
+    spacing = 0.25 / 5.5
+    errors = []
+    for phase in np.linspace(0.0, spacing, 12, endpoint=False):
+        window = window_by_lines(*swept_wall(phase))
+        errors.append((window.u_start_m - 2.0, window.u_end_m - 3.5))
+    err = 100 * np.array(errors)
+    assert np.abs(err).max() <= 100 * spacing / 2 + 0.2
+    assert abs(err.mean()) < 0.5
+
+
+def test_a_line_that_crosses_the_jamb_places_it() -> None:
+    # The line starting 5 mm before the start jamb at floor level is 2.0 m along at 1.5 m height
+    # (1 cm along over 3 m): on the wall below that, in the opening above. Midway between it
+    # and the next line, the jamb would be 2.3 cm off.
+    u, z, t = swept_wall(2.0 - 0.005 - 44 * 0.25 / 5.5)
+    window = window_by_lines(u, z, t)
+    assert abs(window.u_start_m - 2.0) < 0.004
+    (midpoint,) = _find_openings(u, z, float(u.min()), 0.0, 3.0, WallParams())
+    assert abs(midpoint.u_start_m - 2.0) > 0.015
+
+
+def test_two_passes_average_their_jambs() -> None:
+    # Two passes of one rover, the second 60 s later in the other direction with other phases:
+    # each pass's jamb within half its spacing, their mean nearer than the worse of the two.
+    spacing = 0.25 / 5.5
+    worst, mean = [], []
+    for phase in np.linspace(0.0, spacing, 8, endpoint=False):
+        first = swept_wall(phase)
+        second = swept_wall(phase + 0.37 * spacing, speed=-0.25, t0=60.0)
+        one = [window_by_lines(*first).u_start_m, window_by_lines(*second).u_start_m]
+        both = window_by_lines(*(np.concatenate(pair) for pair in zip(first, second, strict=True)))
+        assert abs(both.u_start_m - 0.5 * (one[0] + one[1])) < 1e-9
+        worst.append(max(abs(v - 2.0) for v in one))
+        mean.append(abs(both.u_start_m - 2.0))
+    assert np.mean(mean) < 0.8 * np.mean(worst)

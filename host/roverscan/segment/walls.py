@@ -79,6 +79,15 @@ class WallParams:
     # revolution to revolution under the SLAM) both then share ...
     jamb_pair_window_s: float = 0.1
     jamb_min_pairs: int = 1  # ... when at least this many such pairs exist
+    # A window's jambs from the vertical lidar's lines (with the points' times): a line is one
+    # revolution's points (runs of times without a gap over line_gap_s), a pass a run of lines
+    # without a gap over pass_gap_s. A line holding points between the sill and the head up to
+    # line_reach_m into the opening's box is on the wall; the innermost one holding fewer than
+    # straddle_share of its pass's median count of such points crosses the jamb.
+    line_gap_s: float = 0.05
+    pass_gap_s: float = 0.5
+    line_reach_m: float = 0.15
+    straddle_share: float = 0.7
 
 
 @dataclass
@@ -252,6 +261,69 @@ def _jamb(
     return edge * inward + inward * 0.5 * _line_spacing(u)
 
 
+def _line_ids(t: FloatArray, gap_s: float) -> FloatArray:
+    """Each point's vertical scan line, named by the time of its first point: the points sorted by
+    time, a gap over ``gap_s`` starts the next line (one revolution sweeps a wall in ~0.04 s)."""
+    out = np.empty_like(t)
+    if t.size == 0:
+        return out
+    order = np.argsort(t, kind="stable")
+    ts = t[order]
+    starts = np.concatenate([[True], np.diff(ts) > gap_s])
+    out[order] = ts[starts][np.cumsum(starts) - 1]
+    return out
+
+
+def _jamb_from_lines(
+    band_u: FloatArray,
+    band_line: FloatArray,
+    off_u: FloatArray,
+    off_line: FloatArray,
+    inward: float,
+    p: WallParams,
+) -> float | None:
+    """A window's jamb from the vertical lidar's lines beside it, each pass by itself.
+
+    ``band_u`` / ``band_line``: position along the wall and line of the face points between the
+    sill and the head (beside the opening and up to ``line_reach_m`` into its box), ``off_u`` /
+    ``off_line`` those of the points below the sill and above the head, which every line holds
+    whether it crosses the wall or the opening. Each line lies at the mean of its points; it is on
+    the wall where it holds two or more band points. Per pass (lines without a gap over
+    ``pass_gap_s``) the jamb is midway between the innermost line on the wall and the next line
+    beyond it (the first through the opening, more than ``LINE_WIDTH_M`` on), or at the innermost
+    wall line itself where that holds fewer than ``straddle_share`` of the pass's median band
+    points: the line is slanted along the wall by the rover's motion during the sweep (0.3 cm per
+    metre of height at 0.25 m/s) and crosses the jamb, on the wall over part of the window's
+    height. The passes' jambs are averaged. None without a pass that has both kinds of line.
+    """
+    if band_u.size == 0 or off_u.size == 0:
+        return None
+    ids, inverse = np.unique(off_line, return_inverse=True)
+    known = np.isin(band_line, ids)
+    band_index = np.searchsorted(ids, band_line[known])
+    band_counts = np.bincount(band_index, minlength=ids.size)
+    sums = np.bincount(inverse, weights=off_u, minlength=ids.size)
+    sums += np.bincount(band_index, weights=band_u[known], minlength=ids.size)
+    pos = sums / (np.bincount(inverse, minlength=ids.size) + band_counts) * inward
+    on_wall = band_counts >= 2
+    jambs = []
+    for part in np.split(np.arange(ids.size), np.flatnonzero(np.diff(ids) > p.pass_gap_s) + 1):
+        wall, through = pos[part][on_wall[part]], pos[part][~on_wall[part]]
+        if not wall.size or not through.size:
+            continue
+        k = int(np.argmax(wall))
+        last = float(wall[k])
+        ahead = through[through > last + LINE_WIDTH_M]
+        if not ahead.size or ahead.min() - last > 0.1:
+            continue
+        counts = band_counts[part][on_wall[part]]
+        if counts.size >= 3 and counts[k] < p.straddle_share * float(np.median(counts)):
+            jambs.append(last)
+        else:
+            jambs.append(0.5 * (last + float(ahead.min())))
+    return float(np.mean(jambs)) * inward if jambs else None
+
+
 def _find_openings(
     u: FloatArray,
     z: FloatArray,
@@ -261,11 +333,14 @@ def _find_openings(
     p: WallParams,
     row: NDArray[np.bool_] | None = None,
     precise: NDArray[np.bool_] | None = None,
+    lines: FloatArray | None = None,
 ) -> list[Opening]:
     """Openings of one segment from its points' wall coordinates (z above the floor at z0);
     ``row`` marks the horizontal lidar's points, when known, and ``precise`` those measured from
     near (the row beside a jamb is; returns from behind the opening that fall into the wall's band
-    are not)."""
+    are not). ``lines`` names each vertical-lidar point's scan line (``_line_ids``; NaN for the
+    horizontal lidar's): with them a jamb the row does not reach is placed by
+    ``_jamb_from_lines``."""
     from scipy import ndimage
 
     cell = p.cell_m
@@ -317,17 +392,40 @@ def _find_openings(
             & (u < hi_u + 0.5)
         )
         row_left = row_right = None
+        vertical = np.ones(u.size, dtype=bool) if row is None else ~row
         if row is not None:
             if precise is not None:
                 row = row & precise
             row_left = u[band & row & (u < lo_u + p.row_reach_m) & (u > lo_u - 0.5)]
             row_right = u[band & row & (u > hi_u - p.row_reach_m) & (u < hi_u + 0.5)]
-        u_start = _jamb(
-            u[left], z[left], +1.0, lo_u, u[off_band & (u > lo_u - cell)], row_left, lo_u, p.row_max_gap_m
-        )
-        u_end = _jamb(
-            u[right], z[right], -1.0, hi_u, u[off_band & (u < hi_u + cell)], row_right, hi_u, p.row_max_gap_m
-        )
+        u_start = u_end = None
+        if lines is not None:
+            # Where the row does not reach the jamb (a window): the vertical lines, by time.
+            near = vertical & (u > lo_u - 0.5)
+            if row_left is None or row_left.size < 3:
+                wall = near & band & (u < lo_u + p.line_reach_m)
+                off = near & off_band & (u < lo_u + 0.5)
+                u_start = _jamb_from_lines(u[wall], lines[wall], u[off], lines[off], +1.0, p)
+            near = vertical & (u < hi_u + 0.5)
+            if row_right is None or row_right.size < 3:
+                wall = near & band & (u > hi_u - p.line_reach_m)
+                off = near & off_band & (u > hi_u - 0.5)
+                u_end = _jamb_from_lines(u[wall], lines[wall], u[off], lines[off], -1.0, p)
+        if u_start is None:
+            u_start = _jamb(
+                u[left], z[left], +1.0, lo_u, u[off_band & (u > lo_u - cell)], row_left, lo_u, p.row_max_gap_m
+            )
+        if u_end is None:
+            u_end = _jamb(
+                u[right],
+                z[right],
+                -1.0,
+                hi_u,
+                u[off_band & (u < hi_u + cell)],
+                row_right,
+                hi_u,
+                p.row_max_gap_m,
+            )
         between = (u > u_start + p.jamb_margin_m) & (u < u_end - p.jamb_margin_m)
         above = z[between & (z - z0 >= top - cell)] - z0
         head = float(above.min()) if above.size else top
@@ -502,7 +600,9 @@ def wall_segments(
     opening is its jamb. ``range_sigma`` (the cloud's datasheet range σ per point) keeps a door's
     jamb face to the precise returns; with it, ``stamps`` (the points' times) measure a door's
     width from pairs of its jambs' returns seen together, by one rover where ``rover`` (the
-    cloud's rover per point, a team's cloud) tells them apart.
+    cloud's rover per point, a team's cloud) tells them apart. The times (and rovers) also tell
+    the vertical lidar's scan lines and passes apart, which place a window's jambs
+    (``_jamb_from_lines``).
     """
     p = params or WallParams()
     pts = np.asarray(points, dtype=np.float64)
@@ -556,7 +656,16 @@ def wall_segments(
             seg_u = su * sign  # u along the observed-side axis
             row = None if member_row is None else member_row[in_run]
             precise_run = None if member_precise is None else member_precise[in_run]
-            openings = _find_openings(seg_u, sz, float(seg_u.min()), z0, z1, p, row, precise_run)
+            lines = None
+            if stamps is not None:
+                # Each vertical-lidar point's scan line, one rover's lines apart from another's.
+                t_run = np.asarray(stamps, dtype=np.float64)[support][in_run]
+                if rover is not None:
+                    t_run = t_run + 1e7 * np.asarray(rover, dtype=np.float64)[support][in_run]
+                lines = np.full(t_run.size, np.nan)
+                vertical = np.ones(t_run.size, dtype=bool) if row is None else ~row
+                lines[vertical] = _line_ids(t_run[vertical], p.line_gap_s)
+            openings = _find_openings(seg_u, sz, float(seg_u.min()), z0, z1, p, row, precise_run, lines)
             if openings:
                 depth = plane.offset_m * sign - pts @ seen_normal
                 near = (depth > 0.0) & (depth < p.max_thickness_m)
