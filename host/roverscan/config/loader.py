@@ -14,14 +14,18 @@ from roverscan.errors import RoverscanError
 M = TypeVar("M", bound=BaseModel)
 
 
+def validation_message(problem: Any) -> str:
+    """A validation problem's message without pydantic's "Value error, " prefix for a check of ours."""
+    return str(problem["msg"]).removeprefix("Value error, ")
+
+
 def describe_validation_error(source: str, error: ValidationError) -> str:
     """One line: ``source: field.path: message`` for the first problem (and a count of the rest)."""
     problems = error.errors()
     first = problems[0]
     where = ".".join(str(p) for p in first["loc"]) or "(top level)"
     more = f" (and {len(problems) - 1} more problem(s))" if len(problems) > 1 else ""
-    message = str(first["msg"]).removeprefix("Value error, ")  # pydantic's prefix for a check of ours
-    return f"{source}: {where}: {message}{more}"
+    return f"{source}: {where}: {validation_message(first)}{more}"
 
 
 def read_toml(path: Path) -> dict[str, Any]:

@@ -22,6 +22,7 @@ from typing import Annotated, Literal
 import zenoh
 from pydantic import Field, ValidationError, field_validator
 
+from roverscan.config.loader import validation_message
 from roverscan.config.rover import Strict
 from roverscan.errors import RoverscanError
 
@@ -73,7 +74,7 @@ def option_settings(
     except ValidationError as exc:
         error = exc.errors()[0]
         option = f"--{error['loc'][0]}" if error["loc"] else "zenoh"
-        message = str(error["msg"]).removeprefix("Value error, ")
+        message = validation_message(error)
         if error["type"] == "literal_error":
             message = f"{error['input']!r}: {message}"
         raise RoverscanError(f"{option}: {message}") from None
