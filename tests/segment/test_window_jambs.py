@@ -91,17 +91,17 @@ def test_the_row_is_followed_into_the_box_while_it_carries_on_without_a_gap() ->
 
 
 def test_a_jamb_face_is_placed_by_its_precise_returns() -> None:
-    # Inside the wall near the door's start jamb (u = 2.0): three precise returns of the jamb face
+    # Inside the wall near the door's start jamb (u = 2.0): four precise returns of the jamb face
     # at 4–12 cm depth, and 14 returns of the room behind, seen through the door from 3 m (σ 3 cm),
     # which happen to pile up within 2 cm at u = 1.965.
     rng = np.random.default_rng(2)
-    face_u, face_depth = np.full(3, 2.0), np.array([0.05, 0.09, 0.12])
+    face_u, face_depth = np.full(4, 2.0), np.array([0.05, 0.07, 0.09, 0.12])
     noise_u = np.concatenate([1.96 + 0.01 * rng.random(10), 1.9 + 0.2 * rng.random(4)])
     noise_depth = 0.05 + 0.1 * rng.random(len(noise_u))
     u = np.concatenate([face_u, noise_u])
     depth = np.concatenate([face_depth, noise_depth])
     z = np.full(len(u), 0.245)
-    precise = np.concatenate([np.ones(3, bool), np.zeros(len(noise_u), bool)])
+    precise = np.concatenate([np.ones(4, bool), np.zeros(len(noise_u), bool)])
 
     def start_jamb(precise_flags: np.ndarray | None) -> float:
         door = [Opening("door", 1.98, 2.9, 0.0, 2.1)]
@@ -112,9 +112,26 @@ def test_a_jamb_face_is_placed_by_its_precise_returns() -> None:
     assert abs(start_jamb(None) - 2.0) > 0.02  # the pile of far returns taken for the face
 
 
+def test_three_precise_returns_do_not_place_a_jamb_face() -> None:
+    # Three returns, each of its own scan whose pose errs along the wall by ±1.5 cm, sit 1.3 cm
+    # inside the jamb found from the gap (u = 2.0): too few to move it; a fourth return moves it.
+    u = np.array([2.0145, 2.0125, 2.014])
+    depth = np.array([0.05, 0.09, 0.12])
+
+    def start_jamb(u: np.ndarray, depth: np.ndarray) -> float:
+        door = [Opening("door", 2.0, 2.9, 0.0, 2.1)]
+        z = np.full(len(u), 0.245)
+        _refine_with_reveals(door, u, depth, z, WallParams(), np.ones(len(u), bool))
+        return door[0].u_start_m
+
+    assert start_jamb(u, depth) == 2.0
+    assert abs(start_jamb(np.append(u, 2.0), np.append(depth, 0.07)) - 2.01325) < 1e-9
+
+
 def test_a_jamb_face_seen_on_two_passes_is_placed_between_them() -> None:
     # Two passes of the rover, their maps 2.5 cm apart along the wall at this door: each shows the
-    # jamb face in three precise returns; the face is the median of both, not one pass's.
+    # jamb face in three precise returns (too few alone); the face is the median of all six,
+    # not one pass's.
     u = np.concatenate([np.full(3, 2.0), np.full(3, 2.025)])
     depth = np.tile([0.05, 0.09, 0.12], 2)
     z = np.full(len(u), 0.245)
@@ -124,16 +141,16 @@ def test_a_jamb_face_seen_on_two_passes_is_placed_between_them() -> None:
 
 
 def test_a_door_s_width_is_taken_from_its_jambs_returns_of_one_revolution() -> None:
-    # A door 2.0-2.9 m along, its jambs swept by the horizontal lidar in five revolutions whose
-    # poses err along the wall by +-1.5 cm. The start jamb is seen in revolutions 0-2, the end
-    # jamb in 2-4: each face alone lands on its revolutions' errors (the width 2.8 cm short),
-    # while the two returns of revolution 2 share its error and give the width.
-    err = np.array([0.015, 0.014, -0.015, -0.014, 0.013])
-    start = [0, 1, 2]
-    end = [2, 3, 4]
+    # A door 2.0-2.9 m along, its jambs swept by the horizontal lidar in seven revolutions whose
+    # poses err along the wall by +-1.5 cm. The start jamb is seen in revolutions 0-3, the end
+    # jamb in 3-6: each face alone lands on its revolutions' errors (the width 2.7 cm short),
+    # while the two returns of revolution 3 share its error and give the width.
+    err = np.array([0.015, 0.014, 0.013, -0.015, -0.014, -0.013, 0.012])
+    start = [0, 1, 2, 3]
+    end = [3, 4, 5, 6]
     u = np.concatenate([2.0 + err[start], 2.9 + err[end]])
     t = np.concatenate([0.18 * np.array(start), 0.18 * np.array(end) + 0.02])
-    depth = np.array([0.05, 0.09, 0.12, 0.06, 0.1, 0.13])
+    depth = np.array([0.05, 0.09, 0.12, 0.07, 0.06, 0.1, 0.13, 0.08])
     z = np.full(len(u), 0.245)
     precise = np.ones(len(u), bool)
 

@@ -68,7 +68,10 @@ class WallParams:
     # the horizontal lidar sweeps a door's jamb face from near (σ 0.5 mm), while the room behind
     # the door, seen through it from 2–4 m (σ 2–4 cm), piles up by chance in some 2 cm window.
     jamb_max_sigma_m: float = 0.005
-    jamb_min_precise_points: int = 3  # a door passed once at 1.3 m: 3-5 precise returns per face
+    # A door passed once at 1.3 m shows each face in 3-5 precise returns, each of its own scan
+    # and pose (±1.5 cm along the wall under the SLAM): three place a face 1.4 cm off (new
+    # building door-6, two rovers seed 7), so a face takes at least four.
+    jamb_min_precise_points: int = 4
     jamb_precise_window_m: float = 0.04
     row_reach_m: float = 0.15  # the row's returns are followed this far into the opening's box ...
     row_max_gap_m: float = 0.03  # ... while consecutive returns are no further apart than this
@@ -529,7 +532,7 @@ def _paired_width(
     Each jamb face placed by itself carries the pose error of the scans that saw it: under the
     SLAM the rover's position along the wall errs by ±1.5 cm from scan to scan, and a jamb seen
     in two or three scans lands 2 cm off (corridor seeds 1 and 2: a door 2.1 / 2.2 cm too narrow),
-    or, with fewer than three precise returns, falls back to the row's innermost return, of
+    or, with fewer than four precise returns, falls back to the row's innermost return, of
     another pass. Returns measured a few scans apart share most of that error, and their
     difference is the width.
     """
