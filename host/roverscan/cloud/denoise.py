@@ -21,7 +21,8 @@ the precise ones among them (a door's jamb face swept from near inside the band 
 face) do not move either, the others (σ above ``move_inconsistent_above_m``: placed by a pose off
 at their time) move to the local mean like the rest. Points on no plane are left as they are.
 
-Before the filter, ``align_to_planes`` corrects a single rover's cloud stretch by stretch: each
+Before the filter, ``align_to_planes`` corrects one rover's cloud stretch by stretch (a team's
+cloud rover by rover, ``report.products.denoise_cloud``): each
 segment of the points' times gets the rigid 2D correction that brings its wall points onto their
 planes, so a stretch placed with a heading a few tenths of a degree off no longer leaves its far
 returns centimetres off the face.
