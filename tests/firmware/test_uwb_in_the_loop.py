@@ -3,7 +3,8 @@
 from __future__ import annotations
 
 import statistics
-from collections.abc import Iterator
+import time
+from collections.abc import Callable, Iterator
 from pathlib import Path
 
 import pytest
@@ -49,13 +50,24 @@ def _run(first: RoverlinkPort, second: RoverlinkPort, seconds: float) -> None:
     second.run_for(seconds / 2, first.poll)
 
 
+def _run_until(
+    first: RoverlinkPort, second: RoverlinkPort, done: Callable[[], bool], seconds: float, cap_s: float = 20.0
+) -> None:
+    """Run for ``seconds``, then on until ``done`` (at most ``cap_s``): on a loaded machine the
+    simulated boards run behind real time, and a wall-clock span holds fewer exchanges."""
+    _run(first, second, seconds)
+    deadline = time.monotonic() + cap_s
+    while not done() and time.monotonic() < deadline:
+        _run(first, second, 0.5)
+
+
 def test_two_nanos_range_within_10cm_of_the_simulated_distance(
     nano_pair: tuple[SimulatedBoard, RoverlinkPort, RoverlinkPort],
 ) -> None:
     board, first, second = nano_pair
     assert _configure(first, 1, [2, 7, 9]) == roverlink.ROVERLINK_RESULT_ACCEPTED  # a team of four
     assert _configure(second, 2, [1, 7, 9]) == roverlink.ROVERLINK_RESULT_ACCEPTED
-    _run(first, second, 2.0)
+    _run_until(first, second, lambda: min(len(_ranges(first)), len(_ranges(second))) >= 10, 2.0)
     for port, peer in ((first, 2), (second, 1)):
         reports = [m for m in port.messages if m.get_type() == "UWB_RANGE"]
         assert len(reports) >= 10
@@ -72,7 +84,7 @@ def test_two_nanos_range_within_10cm_of_the_simulated_distance(
 
     board.control("distance 1.35")
     moved_ms = first.latest["UWB_RANGE"].time_boot_ms + 300
-    _run(first, second, 1.5)
+    _run_until(first, second, lambda: len(_ranges(first, moved_ms) + _ranges(second, moved_ms)) >= 10, 1.5)
     after = _ranges(first, moved_ms) + _ranges(second, moved_ms)
     assert len(after) >= 10 and all(abs(r - 1350) <= 100 for r in after)
     heartbeat = first.latest["ROVER_HEARTBEAT"]
@@ -97,7 +109,7 @@ def test_antenna_delay_from_the_configuration_is_applied(
     # 100 ticks too little on both ends: every stamp interval keeps 2 x 100 ticks of cable delay
     _configure(first, 1, [2], ANTENNA_DELAY - 100)
     _configure(second, 2, [1], ANTENNA_DELAY - 100)
-    _run(first, second, 1.2)
+    _run_until(first, second, lambda: len(_ranges(first) + _ranges(second)) >= 6, 1.2)
     ranges = _ranges(first) + _ranges(second)
     assert len(ranges) >= 6
     bias_mm = statistics.mean(ranges) - 4200
