@@ -361,6 +361,9 @@ def _find_openings(
     regions, _count = ndimage.label(~closed)
     openings: list[Opening] = []
     lintel_rows = max(1, round(p.min_lintel_m / cell))
+    # The vertical lidar's points, and the row's points that can place a jamb (the precise ones).
+    vertical = np.ones(u.size, dtype=bool) if row is None else ~row
+    jamb_row = row if row is None or precise is None else row & precise
     for k, slices in enumerate(ndimage.find_objects(regions), start=1):
         if slices is None:
             continue
@@ -395,12 +398,9 @@ def _find_openings(
             & (u < hi_u + 0.5)
         )
         row_left = row_right = None
-        vertical = np.ones(u.size, dtype=bool) if row is None else ~row
-        if row is not None:
-            if precise is not None:
-                row = row & precise
-            row_left = u[band & row & (u < lo_u + p.row_reach_m) & (u > lo_u - 0.5)]
-            row_right = u[band & row & (u > hi_u - p.row_reach_m) & (u < hi_u + 0.5)]
+        if jamb_row is not None:
+            row_left = u[band & jamb_row & (u < lo_u + p.row_reach_m) & (u > lo_u - 0.5)]
+            row_right = u[band & jamb_row & (u > hi_u - p.row_reach_m) & (u < hi_u + 0.5)]
         u_start = u_end = None
         if lines is not None:
             # Where the row does not reach the jamb (a window): the vertical lines, by time.
