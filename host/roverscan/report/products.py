@@ -51,13 +51,6 @@ def wall_range_noise(cloud: Cloud, segmentation: Segmentation) -> dict[str, floa
     return {"wall_range_noise_rms_m": round(float(np.sqrt(np.mean(across**2))), 5)}
 
 
-# Whether a team's cloud (``Cloud.rover`` set) has each rover's track stretches corrected against
-# the wall planes before the surface filter, and its doors measured from one revolution's jamb
-# pairs, as one rover's cloud has.
-TEAM_ALIGN_TO_PLANES = True
-TEAM_PAIRED_DOOR_WIDTHS = True
-
-
 def _align_each_rover(
     cloud: Cloud,
     labels: np.ndarray,
@@ -112,7 +105,7 @@ def denoise_cloud(cloud: Cloud, segmentation: Segmentation) -> DenoiseResult:
     normals = np.array([p.normal for p in segmentation.planes])
     offsets = np.array([p.offset_m for p in segmentation.planes])
     aligned = None
-    if cloud.stamps is not None and (cloud.rover is None or TEAM_ALIGN_TO_PLANES):
+    if cloud.stamps is not None:
         # Each stretch of a rover's track corrected against the wall planes first; in a team's
         # cloud each rover's points by themselves (a stretch is one rover's).
         walls = np.array(
@@ -182,7 +175,7 @@ def write_survey_products(
                 is_free=is_free,
                 source=cloud.source,
                 range_sigma=cloud.range_sigma_m,
-                stamps=cloud.stamps if cloud.rover is None or TEAM_PAIRED_DOOR_WIDTHS else None,
+                stamps=cloud.stamps,
                 rover=cloud.rover,
             )
             if len(points)
