@@ -15,6 +15,8 @@ numpy formulation, which gives the same poses to rounding.
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
+from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
@@ -27,6 +29,14 @@ except ImportError:  # pragma: no cover - exercised only where numba is absent
     AVAILABLE = False
 else:
     AVAILABLE = True
+
+
+def compile_kernel(function: Callable[..., Any]) -> Any:
+    """``function`` compiled with the options of every SLAM kernel (numba only): cached on disk,
+    without the GIL, and numba's "numpy" error model — a division is compiled without Python's
+    zero-divisor test and its ZeroDivisionError (a branch in every inner loop that divides);
+    wherever a run did not raise before, the numbers are the same bit for bit."""
+    return njit(cache=True, nogil=True, error_model="numpy")(function)
 
 
 def _hessian(
@@ -1242,39 +1252,34 @@ def _correlation_peaks(
 
 
 if AVAILABLE:
-    # Compiled in dependency order: the level loop calls the compiled Hessian and wrap. Every
-    # kernel of the SLAM uses numba's "numpy" error model: a division is compiled without
-    # Python's zero-divisor test and its ZeroDivisionError (a branch in every inner loop that
-    # divides); wherever a run did not raise before, the numbers are the same bit for bit.
-    _hessian = njit(cache=True, nogil=True, error_model="numpy")(_hessian)
-    _pose_scores = njit(cache=True, nogil=True, error_model="numpy")(_pose_scores)
-    _wrap = njit(cache=True, nogil=True, error_model="numpy")(_wrap)
-    _gauss_newton_level = njit(cache=True, nogil=True, error_model="numpy")(_gauss_newton_level)
-    _match_levels = njit(cache=True, nogil=True, error_model="numpy")(_match_levels)
-    _update_cells = njit(cache=True, nogil=True, error_model="numpy")(_update_cells)
-    _max_pool = njit(cache=True, nogil=True, error_model="numpy")(_max_pool)
-    _observed_log_odds = njit(cache=True, nogil=True, error_model="numpy")(_observed_log_odds)
-    _place_probabilities = njit(cache=True, nogil=True, error_model="numpy")(_place_probabilities)
-    _beam_geometry = njit(cache=True, nogil=True, error_model="numpy")(_beam_geometry)
-    _fan_outline = njit(cache=True, nogil=True, error_model="numpy")(_fan_outline)
-    _scan_to_base = njit(cache=True, nogil=True, error_model="numpy")(_scan_to_base)
-    _facing_returns = njit(cache=True, nogil=True, error_model="numpy")(_facing_returns)
-    _deskew_by_velocity = njit(cache=True, nogil=True, error_model="numpy")(_deskew_by_velocity)
-    _box_around = njit(cache=True, nogil=True, error_model="numpy")(_box_around)
-    _fan_endpoints = njit(cache=True, nogil=True, error_model="numpy")(_fan_endpoints)
-    _fan_cells = njit(cache=True, nogil=True, error_model="numpy")(_fan_cells)
-    _fan_polygons = njit(cache=True, nogil=True, error_model="numpy")(_fan_polygons)
-    _fan_batch = njit(cache=True, nogil=True, error_model="numpy")(_fan_batch)
-    _nearest_in_cells = njit(cache=True, nogil=True, error_model="numpy")(_nearest_in_cells)
-    _point_to_line_normal_equations = njit(cache=True, nogil=True, error_model="numpy")(
-        _point_to_line_normal_equations
-    )
-    _refine_point_to_line = njit(cache=True, nogil=True, error_model="numpy")(_refine_point_to_line)
-    _nearest_in_sparse_cells = njit(cache=True, nogil=True, error_model="numpy")(_nearest_in_sparse_cells)
-    _loop_icp = njit(cache=True, nogil=True, error_model="numpy")(_loop_icp)
-    _point_image = njit(cache=True, nogil=True, error_model="numpy")(_point_image)
-    _cell_correlation = njit(cache=True, nogil=True, error_model="numpy")(_cell_correlation)
-    _correlation_peaks = njit(cache=True, nogil=True, error_model="numpy")(_correlation_peaks)
+    # Compiled in dependency order: the level loop calls the compiled Hessian and wrap.
+    _hessian = compile_kernel(_hessian)
+    _pose_scores = compile_kernel(_pose_scores)
+    _wrap = compile_kernel(_wrap)
+    _gauss_newton_level = compile_kernel(_gauss_newton_level)
+    _match_levels = compile_kernel(_match_levels)
+    _update_cells = compile_kernel(_update_cells)
+    _max_pool = compile_kernel(_max_pool)
+    _observed_log_odds = compile_kernel(_observed_log_odds)
+    _place_probabilities = compile_kernel(_place_probabilities)
+    _beam_geometry = compile_kernel(_beam_geometry)
+    _fan_outline = compile_kernel(_fan_outline)
+    _scan_to_base = compile_kernel(_scan_to_base)
+    _facing_returns = compile_kernel(_facing_returns)
+    _deskew_by_velocity = compile_kernel(_deskew_by_velocity)
+    _box_around = compile_kernel(_box_around)
+    _fan_endpoints = compile_kernel(_fan_endpoints)
+    _fan_cells = compile_kernel(_fan_cells)
+    _fan_polygons = compile_kernel(_fan_polygons)
+    _fan_batch = compile_kernel(_fan_batch)
+    _nearest_in_cells = compile_kernel(_nearest_in_cells)
+    _point_to_line_normal_equations = compile_kernel(_point_to_line_normal_equations)
+    _refine_point_to_line = compile_kernel(_refine_point_to_line)
+    _nearest_in_sparse_cells = compile_kernel(_nearest_in_sparse_cells)
+    _loop_icp = compile_kernel(_loop_icp)
+    _point_image = compile_kernel(_point_image)
+    _cell_correlation = compile_kernel(_cell_correlation)
+    _correlation_peaks = compile_kernel(_correlation_peaks)
 hessian_kernel = _hessian
 pose_scores = _pose_scores
 update_cells = _update_cells

@@ -17,7 +17,7 @@ import math
 import numpy as np
 from numpy.typing import NDArray
 
-from roverscan.slam.kernels import AVAILABLE
+from roverscan.slam.kernels import AVAILABLE, compile_kernel
 
 FloatArray = NDArray[np.float64]
 IntArray = NDArray[np.int64]
@@ -308,14 +308,12 @@ def _cell_index(
 
 
 if AVAILABLE:
-    from numba import njit
-
-    _scan_normals = njit(cache=True, nogil=True, error_model="numpy")(_scan_normals)
-    _unclosed_path = njit(cache=True, nogil=True, error_model="numpy")(_unclosed_path)
-    _gaussian_field = njit(cache=True, nogil=True, error_model="numpy")(_gaussian_field)
-    _nearest_k = njit(cache=True, nogil=True, error_model="numpy")(_nearest_k)
-    _submap_returns = njit(cache=True, nogil=True, error_model="numpy")(_submap_returns)
-    _cell_index = njit(cache=True, nogil=True, error_model="numpy")(_cell_index)
+    _scan_normals = compile_kernel(_scan_normals)
+    _unclosed_path = compile_kernel(_unclosed_path)
+    _gaussian_field = compile_kernel(_gaussian_field)
+    _nearest_k = compile_kernel(_nearest_k)
+    _submap_returns = compile_kernel(_submap_returns)
+    _cell_index = compile_kernel(_cell_index)
 
 scan_normals = _scan_normals
 unclosed_path = _unclosed_path

@@ -577,10 +577,10 @@ def recover_poor_match(
                 predicted,
                 prior_information,
                 config,
-                start,
-                False,
-                True,
-                weights,
+                start=start,
+                search=False,
+                robust=True,
+                weights=weights,
             )
             again_value = score(again.pose)
             if again_value > value * _RECOVERY_GAIN:

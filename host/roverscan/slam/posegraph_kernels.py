@@ -14,7 +14,7 @@ import math
 import numpy as np
 from numpy.typing import NDArray
 
-from roverscan.slam.kernels import AVAILABLE
+from roverscan.slam.kernels import AVAILABLE, compile_kernel
 
 FloatArray = NDArray[np.float64]
 IntArray = NDArray[np.int64]
@@ -132,10 +132,8 @@ def _errors_and_jacobians(
 
 
 if AVAILABLE:
-    from numba import njit
-
-    _normal_equations = njit(cache=True, nogil=True, error_model="numpy")(_normal_equations)
-    _errors_and_jacobians = njit(cache=True, nogil=True, error_model="numpy")(_errors_and_jacobians)
+    _normal_equations = compile_kernel(_normal_equations)
+    _errors_and_jacobians = compile_kernel(_errors_and_jacobians)
 
 normal_equations = _normal_equations
 errors_and_jacobians = _errors_and_jacobians

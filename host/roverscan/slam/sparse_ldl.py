@@ -18,7 +18,7 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import NDArray
 
-from roverscan.slam.kernels import AVAILABLE
+from roverscan.slam.kernels import AVAILABLE, compile_kernel
 
 FloatArray = NDArray[np.float64]
 IntArray = NDArray[np.int64]
@@ -143,11 +143,9 @@ def _solve(
 
 
 if AVAILABLE:
-    from numba import njit
-
-    _symbolic = njit(cache=True, nogil=True, error_model="numpy")(_symbolic)
-    _numeric = njit(cache=True, nogil=True, error_model="numpy")(_numeric)
-    _solve = njit(cache=True, nogil=True, error_model="numpy")(_solve)
+    _symbolic = compile_kernel(_symbolic)
+    _numeric = compile_kernel(_numeric)
+    _solve = compile_kernel(_solve)
 
 
 class SparseLDL:
