@@ -188,6 +188,7 @@ def teleop(
     """Drive rovers from the keyboard: w/s a/d or arrows step the speeds, Space stops, Tab switches."""
     from pydantic import ValidationError
 
+    from roverscan.config.loader import validation_message
     from roverscan.errors import RoverscanError
     from roverscan.station.gamepad import find_gamepad
     from roverscan.station.teleop import Teleop, TeleopLimits
@@ -203,7 +204,7 @@ def teleop(
             "linear_accel_mps2": "--accel",
         }
         option = options.get(str(error["loc"][0]) if error["loc"] else "", "teleop limits")
-        raise RoverscanError(f"{option} {error['input']}: {error['msg']}") from None
+        raise RoverscanError(f"{option} {error['input']}: {validation_message(error)}") from None
     pad = find_gamepad() if gamepad == "auto" else None if gamepad == "none" else Path(gamepad)
     session = open_station_session(credentials, connect, listen, mode)
     try:
