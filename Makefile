@@ -13,6 +13,7 @@ system:
 	@scripts/setup-system.sh
 
 $(STAMP): pyproject.toml
+	@test -f $(BIN)/python || scripts/check-disk.sh $(VENV)
 	@test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
 	@$(BIN)/python -m pip install -q --upgrade pip
 	@$(BIN)/python -m pip install -q -e '.[agent,host,dev]'
