@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from roverscan.segment.walls import Opening, WallParams, _find_openings, _line_ids, _refine_with_reveals
+from roverscan.segment.walls import Opening, WallParams, _find_openings, _refine_with_reveals, scan_lines
 
 SPACING = 0.045  # vertical scan lines along the wall at 0.25 m/s and 5.5 Hz
 
@@ -184,17 +184,26 @@ def swept_wall(
     return u[~in_window], z[~in_window], t[~in_window]
 
 
-def window_by_lines(u: np.ndarray, z: np.ndarray, t: np.ndarray) -> Opening:
+def window_by_lines(u: np.ndarray, z: np.ndarray, t: np.ndarray, rover: np.ndarray | None = None) -> Opening:
     p = WallParams()
-    (window,) = _find_openings(u, z, float(u.min()), 0.0, 3.0, p, lines=_line_ids(t, p.line_gap_s))
+    (window,) = _find_openings(u, z, float(u.min()), 0.0, 3.0, p, lines=scan_lines(t, p.line_gap_s, rover))
     assert window.kind == "window"
     return window
 
 
-def test_line_ids_split_runs_of_times() -> None:
-    t = np.array([0.30, 0.0, 0.01, 0.02, 0.31, 0.70])
-    assert list(_line_ids(t, 0.05)) == [0.30, 0.0, 0.0, 0.0, 0.30, 0.70]
-    assert _line_ids(np.zeros(0), 0.05).size == 0
+def test_scan_lines_split_runs_of_times_and_rovers() -> None:
+    t = np.array([0.30, 0.0, 0.01, 0.02, 0.31, 0.70, 0.005, 0.015])
+    rover = np.array([0, 0, 0, 0, 0, 0, 1, 1], np.uint8)
+    lines = scan_lines(t, 0.05, rover)
+    assert list(lines.of_point) == [1, 0, 0, 0, 1, 2, 3, 3]
+    assert list(lines.start_s) == [0.0, 0.30, 0.70, 0.005]
+    assert list(lines.rover) == [0, 0, 0, 1]
+    # One rover: the second rover's points join the first's line at 0.0 s.
+    assert list(scan_lines(t, 0.05).of_point) == [1, 0, 0, 0, 1, 2, 0, 0]
+    # Only the points on lines (the vertical lidar's) get one.
+    on = np.array([True, True, False, True, True, True, True, True])
+    assert list(scan_lines(t, 0.05, rover, on).of_point) == [1, 0, -1, 0, 1, 2, 3, 3]
+    assert scan_lines(np.zeros(0), 0.05).of_point.size == 0
 
 
 def test_window_jambs_from_timed_lines_are_centred_and_within_half_a_spacing() -> None:
@@ -233,3 +242,17 @@ def test_two_passes_average_their_jambs() -> None:
         worst.append(max(abs(v - 2.0) for v in one))
         mean.append(abs(both.u_start_m - 2.0))
     assert np.mean(mean) < 0.8 * np.mean(worst)
+
+
+def test_two_rovers_passing_at_the_same_time_are_two_passes() -> None:
+    # Two rovers sweep the wall over the same seconds with other line phases: told apart by the
+    # rover, each is a pass and their jambs are averaged; taken as one rover, their lines
+    # interleave into one pass and place the jamb elsewhere.
+    spacing = 0.25 / 5.5
+    first = swept_wall(0.1 * spacing)
+    second = swept_wall(0.6 * spacing, t0=0.12)
+    one = [window_by_lines(*first).u_start_m, window_by_lines(*second).u_start_m]
+    u, z, t = (np.concatenate(pair) for pair in zip(first, second, strict=True))
+    rover = np.repeat(np.array([0, 1], np.uint8), [len(first[0]), len(second[0])])
+    assert abs(window_by_lines(u, z, t, rover).u_start_m - 0.5 * (one[0] + one[1])) < 1e-9
+    assert abs(window_by_lines(u, z, t).u_start_m - 0.5 * (one[0] + one[1])) > 1e-3

@@ -264,24 +264,45 @@ def _jamb(
     return edge * inward + inward * 0.5 * _line_spacing(u)
 
 
-def _line_ids(t: FloatArray, gap_s: float) -> FloatArray:
-    """Each point's vertical scan line, named by the time of its first point: the points sorted by
-    time, a gap over ``gap_s`` starts the next line (one revolution sweeps a wall in ~0.04 s)."""
-    out = np.empty_like(t)
-    if t.size == 0:
-        return out
-    order = np.argsort(t, kind="stable")
-    ts = t[order]
-    starts = np.concatenate([[True], np.diff(ts) > gap_s])
-    out[order] = ts[starts][np.cumsum(starts) - 1]
-    return out
+@dataclass(frozen=True)
+class ScanLines:
+    """The vertical lidar's scan lines among some points (``scan_lines``): ``of_point`` is each
+    point's line, an index into ``start_s`` (the time of the line's first point) and ``rover`` (its
+    rover), −1 for a point on no line. Lines are numbered in the order of (rover, time)."""
+
+    of_point: NDArray[np.int64]
+    start_s: FloatArray
+    rover: NDArray[np.int64]
+
+
+def scan_lines(
+    t: FloatArray,
+    gap_s: float,
+    rover: NDArray[np.integer[Any]] | None = None,
+    on_line: NDArray[np.bool_] | None = None,
+) -> ScanLines:
+    """Each point's vertical scan line: one rover's points (``rover``, each point's; one rover
+    without it) sorted by time ``t``, a gap over ``gap_s`` starts the next line (one revolution
+    sweeps a wall in ~0.04 s). Only the points of ``on_line`` (all without it) are on lines."""
+    t = np.asarray(t, dtype=np.float64)
+    of_point = np.full(t.size, -1, dtype=np.int64)
+    chosen = np.arange(t.size) if on_line is None else np.flatnonzero(on_line)
+    key = np.zeros(chosen.size, np.int64) if rover is None else np.asarray(rover, np.int64)[chosen]
+    if chosen.size == 0:
+        return ScanLines(of_point, np.zeros(0), np.zeros(0, np.int64))
+    order = np.lexsort((t[chosen], key))  # by rover, then by time (ties kept in order)
+    ts, ks = t[chosen][order], key[order]
+    starts = np.concatenate([[True], (np.diff(ts) > gap_s) | (np.diff(ks) != 0)])
+    of_point[chosen[order]] = np.cumsum(starts) - 1
+    return ScanLines(of_point, ts[starts], ks[starts])
 
 
 def _jamb_from_lines(
     band_u: FloatArray,
-    band_line: FloatArray,
+    band_line: NDArray[np.int64],
     off_u: FloatArray,
-    off_line: FloatArray,
+    off_line: NDArray[np.int64],
+    lines: ScanLines,
     inward: float,
     p: WallParams,
 ) -> float | None:
@@ -290,14 +311,15 @@ def _jamb_from_lines(
     ``band_u`` / ``band_line``: position along the wall and line of the face points between the
     sill and the head (beside the opening and up to ``line_reach_m`` into its box), ``off_u`` /
     ``off_line`` those of the points below the sill and above the head, which every line holds
-    whether it crosses the wall or the opening. Each line lies at the mean of its points; it is on
-    the wall where it holds two or more band points. Per pass (lines without a gap over
-    ``pass_gap_s``) the jamb is midway between the innermost line on the wall and the next line
-    beyond it (the first through the opening, more than ``LINE_WIDTH_M`` on), or at the innermost
-    wall line itself where that holds fewer than ``straddle_share`` of the pass's median band
-    points: the line is slanted along the wall by the rover's motion during the sweep (0.3 cm per
-    metre of height at 0.25 m/s) and crosses the jamb, on the wall over part of the window's
-    height. The passes' jambs are averaged. None without a pass that has both kinds of line.
+    whether it crosses the wall or the opening; the lines' times and rovers are ``lines``. Each line
+    lies at the mean of its points; it is on the wall where it holds two or more band points. Per
+    pass (one rover's lines without a gap over ``pass_gap_s``) the jamb is midway between the
+    innermost line on the wall and the next line beyond it (the first through the opening, more than
+    ``LINE_WIDTH_M`` on), or at the innermost wall line itself where that holds fewer than
+    ``straddle_share`` of the pass's median band points: the line is slanted along the wall by the
+    rover's motion during the sweep (0.3 cm per metre of height at 0.25 m/s) and crosses the jamb,
+    on the wall over part of the window's height. The passes' jambs are averaged. None without a
+    pass that has both kinds of line.
     """
     if band_u.size == 0 or off_u.size == 0:
         return None
@@ -310,7 +332,8 @@ def _jamb_from_lines(
     pos = sums / (np.bincount(inverse, minlength=ids.size) + band_counts) * inward
     on_wall = band_counts >= 2
     jambs = []
-    for part in np.split(np.arange(ids.size), np.flatnonzero(np.diff(ids) > p.pass_gap_s) + 1):
+    new_pass = (np.diff(lines.start_s[ids]) > p.pass_gap_s) | (np.diff(lines.rover[ids]) != 0)
+    for part in np.split(np.arange(ids.size), np.flatnonzero(new_pass) + 1):
         wall, through = pos[part][on_wall[part]], pos[part][~on_wall[part]]
         if not wall.size or not through.size:
             continue
@@ -336,14 +359,14 @@ def _find_openings(
     p: WallParams,
     row: NDArray[np.bool_] | None = None,
     precise: NDArray[np.bool_] | None = None,
-    lines: FloatArray | None = None,
+    lines: ScanLines | None = None,
 ) -> list[Opening]:
     """Openings of one segment from its points' wall coordinates (z above the floor at z0);
     ``row`` marks the horizontal lidar's points, when known, and ``precise`` those measured from
     near (the row beside a jamb is; returns from behind the opening that fall into the wall's band
-    are not). ``lines`` names each vertical-lidar point's scan line (``_line_ids``; NaN for the
+    are not). ``lines`` tells each vertical-lidar point's scan line (``scan_lines``; none for the
     horizontal lidar's): with them a jamb the row does not reach is placed by
-    ``_jamb_from_lines``."""
+    ``_jamb_from_lines``. Each jamb is placed by ``_place_jamb``."""
     from scipy import ndimage
 
     cell = p.cell_m
@@ -389,46 +412,15 @@ def _find_openings(
         # The measured edges, from the points: innermost jamb points within the opening's height,
         # lowest lintel point and highest sill point between the jambs.
         band = (z - z0 > bottom + p.jamb_margin_m) & (z - z0 < top - p.jamb_margin_m)
-        left = band & (u < lo_u + cell) & (u > lo_u - 0.5)
-        right = band & (u > hi_u - cell) & (u < hi_u + 0.5)
         # Points of the scan lines through the opening: on the lintel above it, below a sill.
         off_band = (
             ((z - z0 > top + 0.5 * cell) | ((z - z0 < bottom - 0.5 * cell) & (z - z0 > 0.3)))
             & (u > lo_u - 0.5)
             & (u < hi_u + 0.5)
         )
-        row_left = row_right = None
-        if jamb_row is not None:
-            row_left = u[band & jamb_row & (u < lo_u + p.row_reach_m) & (u > lo_u - 0.5)]
-            row_right = u[band & jamb_row & (u > hi_u - p.row_reach_m) & (u < hi_u + 0.5)]
-        u_start = u_end = None
-        if lines is not None:
-            # Where the row does not reach the jamb (a window): the vertical lines, by time.
-            near = vertical & (u > lo_u - 0.5)
-            if row_left is None or row_left.size < 3:
-                wall = near & band & (u < lo_u + p.line_reach_m)
-                off = near & off_band & (u < lo_u + 0.5)
-                u_start = _jamb_from_lines(u[wall], lines[wall], u[off], lines[off], +1.0, p)
-            near = vertical & (u < hi_u + 0.5)
-            if row_right is None or row_right.size < 3:
-                wall = near & band & (u > hi_u - p.line_reach_m)
-                off = near & off_band & (u > hi_u - 0.5)
-                u_end = _jamb_from_lines(u[wall], lines[wall], u[off], lines[off], -1.0, p)
-        if u_start is None:
-            u_start = _jamb(
-                u[left], z[left], +1.0, lo_u, u[off_band & (u > lo_u - cell)], row_left, lo_u, p.row_max_gap_m
-            )
-        if u_end is None:
-            u_end = _jamb(
-                u[right],
-                z[right],
-                -1.0,
-                hi_u,
-                u[off_band & (u < hi_u + cell)],
-                row_right,
-                hi_u,
-                p.row_max_gap_m,
-            )
+        jamb = (u, z, band, off_band, vertical, jamb_row, lines, p)
+        u_start = _place_jamb(lo_u, +1.0, *jamb)
+        u_end = _place_jamb(hi_u, -1.0, *jamb)
         between = (u > u_start + p.jamb_margin_m) & (u < u_end - p.jamb_margin_m)
         above = z[between & (z - z0 >= top - cell)] - z0
         head = float(above.min()) if above.size else top
@@ -439,6 +431,41 @@ def _find_openings(
         openings.append(Opening("door" if is_door else "window", u_start, u_end, sill, head))
     openings.sort(key=lambda o: o.u_start_m)
     return openings
+
+
+def _place_jamb(
+    edge: float,
+    inward: float,
+    u: FloatArray,
+    z: FloatArray,
+    band: NDArray[np.bool_],
+    off_band: NDArray[np.bool_],
+    vertical: NDArray[np.bool_],
+    jamb_row: NDArray[np.bool_] | None,
+    lines: ScanLines | None,
+    p: WallParams,
+) -> float:
+    """One jamb of an opening whose occupancy box ends at ``edge`` along the wall, the opening on
+    the side of ``inward`` (+1: the start jamb, −1: the end jamb), from the segment's points
+    (``_find_openings``: ``band`` between the opening's sill and head, ``off_band`` above and below
+    it, ``vertical`` the vertical lidar's, ``jamb_row`` the row's precise ones). The row's returns
+    beside the jamb and up to ``row_reach_m`` into the box; where they are fewer than three and the
+    lines are known, the vertical lines by time (``_jamb_from_lines``); otherwise ``_jamb``.
+    Distances are taken on ``inward`` × u, which mirrors the end jamb onto the start's case."""
+    s, e = u * inward, edge * inward
+    beside = s > e - 0.5
+    row_u = None if jamb_row is None else u[band & jamb_row & (s < e + p.row_reach_m) & beside]
+    if lines is not None and (row_u is None or row_u.size < 3):
+        # Where the row does not reach the jamb (a window): the vertical lines, by time.
+        near = vertical & beside
+        wall = near & band & (s < e + p.line_reach_m)
+        off = near & off_band & (s < e + 0.5)
+        found = _jamb_from_lines(u[wall], lines.of_point[wall], u[off], lines.of_point[off], lines, inward, p)
+        if found is not None:
+            return found
+    side = band & (s < e + p.cell_m) & beside
+    through = u[off_band & (s > e - p.cell_m)]
+    return _jamb(u[side], z[side], inward, edge, through, row_u, edge, p.row_max_gap_m)
 
 
 def _jamb_face(u: FloatArray, p: WallParams, precise: bool = False) -> float | None:
@@ -662,12 +689,12 @@ def wall_segments(
             lines = None
             if stamps is not None:
                 # Each vertical-lidar point's scan line, one rover's lines apart from another's.
-                t_run = np.asarray(stamps, dtype=np.float64)[support][in_run]
-                if rover is not None:
-                    t_run = t_run + 1e7 * np.asarray(rover, dtype=np.float64)[support][in_run]
-                lines = np.full(t_run.size, np.nan)
-                vertical = np.ones(t_run.size, dtype=bool) if row is None else ~row
-                lines[vertical] = _line_ids(t_run[vertical], p.line_gap_s)
+                lines = scan_lines(
+                    np.asarray(stamps)[support][in_run],
+                    p.line_gap_s,
+                    None if rover is None else np.asarray(rover)[support][in_run],
+                    None if row is None else ~row,
+                )
             openings = _find_openings(seg_u, sz, float(seg_u.min()), z0, z1, p, row, precise_run, lines)
             if openings:
                 depth = plane.offset_m * sign - pts @ seen_normal
