@@ -92,9 +92,28 @@ def _align_each_rover(
     )
 
 
-def denoise_cloud(cloud: Cloud, segmentation: Segmentation) -> DenoiseResult:
+def align_cloud(cloud: Cloud, segmentation: Segmentation) -> AlignResult | None:
+    """Each stretch of each rover's track corrected against the wall planes
+    (``roverscan.cloud.denoise.align_to_planes``); None for a cloud without per-point times or
+    range σ, or without planes."""
+    from roverscan.segment.planes import PlaneKind
+
+    if cloud.stamps is None or cloud.range_sigma_m is None or not segmentation.planes:
+        return None
+    walls = np.array(
+        [i for i, p in enumerate(segmentation.planes) if p.kind == PlaneKind.WALL], dtype=np.int64
+    )
+    normals = np.array([p.normal for p in segmentation.planes])
+    offsets = np.array([p.offset_m for p in segmentation.planes])
+    return _align_each_rover(cloud, segmentation.labels, normals, offsets, walls)
+
+
+def denoise_cloud(
+    cloud: Cloud, segmentation: Segmentation, aligned: AlignResult | None = None
+) -> DenoiseResult:
     """The cloud's points with the range noise of every wall, floor and ceiling averaged out
-    along the surface (``roverscan.cloud.denoise``); needs the cloud's range σ."""
+    along the surface (``roverscan.cloud.denoise``); needs the cloud's range σ. ``aligned``: the
+    per-stretch corrections already computed (``align_cloud``), else they are computed here."""
     from roverscan.cloud.denoise import denoise_surfaces
     from roverscan.segment.planes import PlaneKind
 
@@ -104,14 +123,10 @@ def denoise_cloud(cloud: Cloud, segmentation: Segmentation) -> DenoiseResult:
     chosen = np.array([i for i, p in enumerate(segmentation.planes) if p.kind in surfaces], dtype=np.int64)
     normals = np.array([p.normal for p in segmentation.planes])
     offsets = np.array([p.offset_m for p in segmentation.planes])
-    aligned = None
-    if cloud.stamps is not None:
+    if aligned is None:
         # Each stretch of a rover's track corrected against the wall planes first; in a team's
         # cloud each rover's points by themselves (a stretch is one rover's).
-        walls = np.array(
-            [i for i, p in enumerate(segmentation.planes) if p.kind == PlaneKind.WALL], dtype=np.int64
-        )
-        aligned = _align_each_rover(cloud, segmentation.labels, normals, offsets, walls)
+        aligned = align_cloud(cloud, segmentation)
     result = denoise_surfaces(
         cloud.points if aligned is None else aligned.points,
         segmentation.labels,
@@ -136,8 +151,9 @@ def write_survey_products(
 
     With ``denoise`` (and a cloud that carries each point's range σ) the exported cloud, views,
     colours and virtual scans are of the surface-filtered points (``denoise_cloud``), which the
-    sections return (``points``) for scoring; segmentation and every dimension are of the points
-    as built (``survey.cloud.points``).
+    sections return (``points``) for scoring; segmentation, wall segments, openings and the
+    overall dimensions are of the points as built (``survey.cloud.points``), each room's faces of
+    the points after the per-stretch corrections (``align_cloud``; as built without point times).
     """
     from roverscan.cloud.colour import colour_points
     from roverscan.cloud.virtual_scans import virtual_scans
@@ -166,6 +182,11 @@ def write_survey_products(
         segmentation = segment_planes(cloud, paths_xy=paths)
         progress("segmentation", 1.0)
     with timer.run("measure"):
+        # Each stretch of each rover's track corrected against the wall planes (the delivered
+        # cloud's first step, ``align_cloud``): the room faces' layers of returns are taken from
+        # the corrected points; the planes, wall segments and openings are those as built.
+        aligned = align_cloud(cloud, segmentation)
+        corrected = points if aligned is None else aligned.points
         overall = measure_space(segmentation, path_xy=np.vstack(paths), point_sigma=cloud.range_sigma_m)
         is_free = grid_free_test(grid.probabilities, grid.resolution, grid.origin)
         walls = (
@@ -187,7 +208,7 @@ def write_survey_products(
         entering = np.vstack([trajectory[:, :2], *others])
         spaces = find_spaces(grid.probabilities, grid.resolution, grid.origin, entering, paths_xy=paths)
         space_dims = measure_spaces(
-            spaces, segmentation, walls, points=points, point_sigma=cloud.range_sigma_m, view=cloud.view
+            spaces, segmentation, walls, points=corrected, point_sigma=cloud.range_sigma_m, view=cloud.view
         )
         openings = place_openings(walls)
         opening_dims = opening_measurements(openings)
@@ -196,10 +217,10 @@ def write_survey_products(
     )
     denoised = None
     if denoise and cloud.range_sigma_m is not None and segmentation.planes:
-        # The delivered cloud: each surface's range noise averaged out along it (the dimensions
-        # above are measured on the points as built); ``cloud.denoised`` in the report.
+        # The delivered cloud: the corrected points with each surface's range noise averaged out
+        # along it (the dimensions above are measured before it); ``cloud.denoised`` in the report.
         with timer.run("denoise"):
-            denoised = denoise_cloud(cloud, segmentation)
+            denoised = denoise_cloud(cloud, segmentation, aligned)
         points = denoised.points
     if not spaces:
         not_produced["spaces"] = "no free region of the 2D map is large enough to be a room or corridor"
