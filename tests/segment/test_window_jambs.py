@@ -37,14 +37,14 @@ def test_window_width_error_is_centred_and_within_one_line_spacing() -> None:
 def wall_with_door(phase: float, rng: np.random.Generator) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Points (u, z) and the horizontal lidar's flag of a 6 m × 3 m wall face with a door 2.0–2.9 m
     along, head 2.1 m: vertical lines 4.5 cm apart and the horizontal lidar's row at 0.245 m,
-    one return every 2 cm (jittered), reaching each jamb's corner."""
+    one return every 2 cm (jittered), reaching each jamb's corner in two revolutions."""
     lines = np.arange(phase, 6.0, SPACING) + rng.normal(0.0, 0.003, len(np.arange(phase, 6.0, SPACING)))
     u, z = np.meshgrid(lines, np.arange(0.0, 3.0, 0.01))
     u, z = u.ravel(), z.ravel()
     keep = ~((u > 2.0) & (u < 2.9) & (z < 2.1))
     shift = 0.011 * phase / SPACING  # the row's returns fall anywhere, but reach the corners
     row_u = np.concatenate(
-        [np.arange(0.0, 2.0, 0.02) + shift, [2.0, 2.9], np.arange(2.92, 6.0, 0.02) - shift]
+        [np.arange(0.0, 2.0, 0.02) + shift, [2.0, 2.0, 2.9, 2.9], np.arange(2.92, 6.0, 0.02) - shift]
     )
     row_u = np.clip(row_u, 0.0, 6.0)
     u = np.concatenate([u[keep], row_u])
@@ -66,6 +66,27 @@ def test_door_jambs_are_the_rows_innermost_returns_when_the_source_is_known() ->
         assert abs(by_lines.width_m - 0.9) <= 2 * SPACING
 
 
+def test_a_row_jamb_is_the_mean_of_its_two_innermost_returns() -> None:
+    # The row swept by five revolutions whose poses err along the wall by up to 3 cm: each
+    # revolution's returns reach the corners, so the innermost return alone is the most inward
+    # revolution's (3 cm into the opening); the mean of the two innermost (two revolutions') is
+    # 1.75 cm in.
+    rng = np.random.default_rng(4)
+    u, z, row = wall_with_door(0.0, rng)
+    wall = ~row
+    errors = [0.03, -0.01, 0.005, -0.015, 0.0]
+    steps = 0.04 * np.arange(12)  # one revolution's returns, 4 cm apart on the wall seen aslant
+    rows = [2.0 - steps + e for e in errors] + [2.9 + steps - e for e in errors]
+    row_u = np.concatenate(rows)
+    u = np.concatenate([u[wall], row_u])
+    z = np.concatenate([z[wall], np.full(len(row_u), 0.245)])
+    row = np.concatenate([np.zeros(np.count_nonzero(wall), bool), np.ones(len(row_u), bool)])
+    (door,) = _find_openings(u, z, float(u.min()), 0.0, 3.0, WallParams(), row)
+    assert abs(door.u_start_m - 2.0175) < 1e-9 and abs(door.u_end_m - 2.8825) < 1e-9
+    (innermost,) = _find_openings(u, z, float(u.min()), 0.0, 3.0, WallParams(row_jamb_returns=1), row)
+    assert abs(innermost.u_start_m - 2.03) < 1e-9 and abs(innermost.u_end_m - 2.87) < 1e-9
+
+
 def test_the_row_is_followed_into_the_box_while_it_carries_on_without_a_gap() -> None:
     # The vertical lines stop 8 cm short of the jamb (the rover turned into the doorway there):
     # the opening's box begins at the last line, and only the row's precise returns, 2 cm apart,
@@ -84,7 +105,7 @@ def test_the_row_is_followed_into_the_box_while_it_carries_on_without_a_gap() ->
     assert abs(door.u_start_m - 2.0) < 1e-9 and abs(door.u_end_m - 2.9) < 1e-9
     # Without the precise flags the returns from behind are taken as the row's end.
     (taken,) = _find_openings(u, z, float(u.min()), 0.0, 3.0, WallParams(), row)
-    assert taken.u_start_m > 2.02
+    assert taken.u_start_m > 2.015
     # Followed for one cell only (as before), the row ends 5 cm short of the corner.
     (short,) = _find_openings(u, z, float(u.min()), 0.0, 3.0, WallParams(row_reach_m=0.05), row, precise)
     assert short.u_start_m < 1.96

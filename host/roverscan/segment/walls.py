@@ -75,6 +75,10 @@ class WallParams:
     jamb_precise_window_m: float = 0.04
     row_reach_m: float = 0.15  # the row's returns are followed this far into the opening's box ...
     row_max_gap_m: float = 0.03  # ... while consecutive returns are no further apart than this
+    # ... and the jamb is the mean of the innermost this many. Each return is one revolution's,
+    # with that revolution's pose error along the wall (±1.5 cm under the SLAM); the innermost
+    # alone is the most inward of them (new building ×3 door-6, seeds 1 / 8: 3.0 / 3.4 cm in).
+    row_jamb_returns: int = 2
     jamb_precise_min_share: float = 0.3
     # With the points' times: a door's width from pairs of precise jamb-face returns, one on each
     # jamb, measured within this time of each other: in one revolution of the horizontal lidar
@@ -220,18 +224,20 @@ def _jamb(
     row_u: FloatArray | None = None,
     row_edge: float | None = None,
     row_max_gap: float = 1.0,
+    row_returns: int = 1,
 ) -> float:
     """The jamb's position along the wall from the wall points beside it.
 
     The horizontal lidar's row sweeps the jamb at a fraction of a line spacing: its innermost
-    point is the jamb. The row is the horizontal lidar's points (``row_u``: their positions along
-    the wall, from the cloud's source labels) or, without labels, the densest 1 cm of heights
-    (one height, far denser than any other; near a jamb the vertical lines can make that test
-    fail). Otherwise the jamb lies between
-    the last vertical scan line on the wall beside the opening and the first line that passes
-    through it (seen on the lintel above, or the wall below a sill: ``through_u``); the midpoint
-    of the two is unbiased, with an error within half the local line spacing. Without a line
-    seen through the opening, half the median line spacing beyond the innermost wall line.
+    point is the jamb (with ``row_u``, the mean of its innermost ``row_returns``: each return is
+    one revolution's, placed with that revolution's pose). The row is the horizontal lidar's points
+    (``row_u``: their positions along the wall, from the cloud's source labels) or, without labels,
+    the densest 1 cm of heights (one height, far denser than any other; near a jamb the vertical
+    lines can make that test fail). Otherwise the jamb lies between the last vertical scan line on
+    the wall beside the opening and the first line that passes through it (seen on the lintel
+    above, or the wall below a sill: ``through_u``); the midpoint of the two is unbiased, with an
+    error within half the local line spacing. Without a line seen through the opening, half the
+    median line spacing beyond the innermost wall line.
     """
     if u.size == 0:
         return fallback
@@ -244,7 +250,7 @@ def _jamb(
                 gaps = np.flatnonzero(np.diff(r[max(start - 1, 0) :]) > row_max_gap)
                 if start > 0 and gaps.size:
                     r = r[: max(start - 1, 0) + gaps[0] + 1]
-            return float(r[-1] * inward)
+            return float(r[-row_returns:].mean() * inward)
     else:
         rows = np.round(z / 0.01).astype(np.int64)  # the row is level within millimetres
         values, counts = np.unique(rows, return_counts=True)
@@ -465,7 +471,7 @@ def _place_jamb(
             return found
     side = band & (s < e + p.cell_m) & beside
     through = u[off_band & (s > e - p.cell_m)]
-    return _jamb(u[side], z[side], inward, edge, through, row_u, edge, p.row_max_gap_m)
+    return _jamb(u[side], z[side], inward, edge, through, row_u, edge, p.row_max_gap_m, p.row_jamb_returns)
 
 
 def _jamb_face(u: FloatArray, p: WallParams, precise: bool = False) -> float | None:
