@@ -108,12 +108,10 @@ def align_cloud(cloud: Cloud, segmentation: Segmentation) -> AlignResult | None:
     return _align_each_rover(cloud, segmentation.labels, normals, offsets, walls)
 
 
-def denoise_cloud(
-    cloud: Cloud, segmentation: Segmentation, aligned: AlignResult | None = None
-) -> DenoiseResult:
+def denoise_cloud(cloud: Cloud, segmentation: Segmentation, aligned: AlignResult | None) -> DenoiseResult:
     """The cloud's points with the range noise of every wall, floor and ceiling averaged out
     along the surface (``roverscan.cloud.denoise``); needs the cloud's range σ. ``aligned``: the
-    per-stretch corrections already computed (``align_cloud``), else they are computed here."""
+    per-stretch corrections of ``align_cloud``, applied first (None: the points as built)."""
     from roverscan.cloud.denoise import denoise_surfaces
     from roverscan.segment.planes import PlaneKind
 
@@ -123,10 +121,6 @@ def denoise_cloud(
     chosen = np.array([i for i, p in enumerate(segmentation.planes) if p.kind in surfaces], dtype=np.int64)
     normals = np.array([p.normal for p in segmentation.planes])
     offsets = np.array([p.offset_m for p in segmentation.planes])
-    if aligned is None:
-        # Each stretch of a rover's track corrected against the wall planes first; in a team's
-        # cloud each rover's points by themselves (a stretch is one rover's).
-        aligned = align_cloud(cloud, segmentation)
     result = denoise_surfaces(
         cloud.points if aligned is None else aligned.points,
         segmentation.labels,

@@ -219,12 +219,11 @@ def _jamb(
     u: FloatArray,
     z: FloatArray,
     inward: float,
-    fallback: float,
-    through_u: FloatArray | None = None,
-    row_u: FloatArray | None = None,
-    row_edge: float | None = None,
-    row_max_gap: float = 1.0,
-    row_returns: int = 1,
+    box_edge: float,
+    through_u: FloatArray,
+    row_u: FloatArray | None,
+    row_max_gap: float,
+    row_returns: int,
 ) -> float:
     """The jamb's position along the wall from the wall points beside it.
 
@@ -237,19 +236,19 @@ def _jamb(
     the wall beside the opening and the first line that passes through it (seen on the lintel
     above, or the wall below a sill: ``through_u``); the midpoint of the two is unbiased, with an
     error within half the local line spacing. Without a line seen through the opening, half the
-    median line spacing beyond the innermost wall line.
+    median line spacing beyond the innermost wall line. ``box_edge``: where the opening's
+    occupancy box ends, the jamb when there are no points beside it, and where the row is followed
+    from into the box while it carries on without a gap over ``row_max_gap``.
     """
     if u.size == 0:
-        return fallback
+        return box_edge
     if row_u is not None:
         if row_u.size >= 3:
             r = np.sort(row_u * inward)
-            if row_edge is not None:
-                # Follow the row from the wall into the box while it carries on without a gap.
-                start = np.searchsorted(r, row_edge * inward, side="right")
-                gaps = np.flatnonzero(np.diff(r[max(start - 1, 0) :]) > row_max_gap)
-                if start > 0 and gaps.size:
-                    r = r[: max(start - 1, 0) + gaps[0] + 1]
+            start = np.searchsorted(r, box_edge * inward, side="right")
+            gaps = np.flatnonzero(np.diff(r[max(start - 1, 0) :]) > row_max_gap)
+            if start > 0 and gaps.size:
+                r = r[: max(start - 1, 0) + gaps[0] + 1]
             return float(r[-row_returns:].mean() * inward)
     else:
         rows = np.round(z / 0.01).astype(np.int64)  # the row is level within millimetres
@@ -261,7 +260,7 @@ def _jamb(
     inner = u * inward
     edge = float(inner.max())
     last = float(inner[inner > edge - LINE_WIDTH_M].mean())  # the innermost line on the wall
-    if through_u is not None and through_u.size:
+    if through_u.size:
         through = through_u * inward
         ahead = through[through > last + LINE_WIDTH_M]
         if ahead.size and ahead.min() - last < 0.1:
@@ -471,7 +470,7 @@ def _place_jamb(
             return found
     side = band & (s < e + p.cell_m) & beside
     through = u[off_band & (s > e - p.cell_m)]
-    return _jamb(u[side], z[side], inward, edge, through, row_u, edge, p.row_max_gap_m, p.row_jamb_returns)
+    return _jamb(u[side], z[side], inward, edge, through, row_u, p.row_max_gap_m, p.row_jamb_returns)
 
 
 def _jamb_face(u: FloatArray, p: WallParams, precise: bool = False) -> float | None:
