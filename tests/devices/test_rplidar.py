@@ -65,7 +65,12 @@ def test_unmodified_library_reads_info_health_and_scans(emulator: RplidarEmulato
     # less the lidar's forward offset; compare to the range measured straight to the right.
     right = [d for s in full for (_q, a, d) in s if 88 < a < 92]
     assert right and abs(np.median(right) / 1000.0 - 1.2) < 0.1
-    assert emulator.pwm == 0  # stop_motor sent PWM 0: the motor stopped
+    # stop_motor sent PWM 0: the motor stops once the emulator's thread has read the command,
+    # which may be after disconnect() returned.
+    deadline = time.monotonic() + 5.0
+    while emulator.pwm != 0 and time.monotonic() < deadline:
+        time.sleep(0.01)
+    assert emulator.pwm == 0
 
 
 def test_express_scan_capsules_parse(emulator: RplidarEmulator) -> None:
