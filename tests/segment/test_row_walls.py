@@ -11,7 +11,9 @@ from roverscan.segment.planes import (
     Segmentation,
     SegmentationParams,
     _Fragment,
+    _local_sigma,
     _refit_unambiguous,
+    _robust_sigma,
     segment_planes,
 )
 
@@ -410,3 +412,25 @@ def test_a_far_face_seen_by_the_horizontal_lidar_alone_is_a_wall_plane_on_its_wh
     assert abs(abs(faces[0].offset_m) - 0.15) < 0.005
     assert len(faces[0].inliers) > 0.9 * m
     assert room_faces(SegmentationParams(far_strips=False)) == []
+
+
+def test_a_bowed_near_wall_is_not_a_far_face_but_a_far_face_is() -> None:
+    """Rows are searched in far faces, judged by the spread across the plane: a near wall whose
+    poses bowed it by ±2 cm over 20 m spreads by more than 1 cm over its length, but not over a
+    metre of it; a face seen from far spreads by its range noise everywhere."""
+    rng = np.random.default_rng(4)
+    n = 40_000
+    x, z = rng.uniform(0.0, 20.0, n), rng.uniform(0.0, 3.0, n)
+    bow = 0.02 * np.cos(np.pi * x / 10.0)
+
+    def fragment(y: np.ndarray) -> tuple[np.ndarray, _Fragment]:
+        points = np.column_stack([x, y, z])
+        return points, _Fragment(np.array([0.0, 1.0, 0.0]), 0.0, np.arange(n), np.arange(n))
+
+    near, near_plane = fragment(bow + rng.normal(0.0, 0.003, n))
+    far, far_plane = fragment(rng.normal(0.0, 0.05, n))
+    limit = SegmentationParams().row_in_far_face_sigma_m
+    stretch = SegmentationParams().row_in_far_face_stretch_m
+    assert _robust_sigma(near, near_plane) > limit  # the whole wall's spread calls it far
+    assert _local_sigma(near, near_plane, stretch) < 0.5 * limit
+    assert _local_sigma(far, far_plane, stretch) > 3.0 * limit

@@ -125,7 +125,11 @@ class SegmentationParams:
     max_row_failures: int = 8
     # Rows are also searched among the near returns of far faces: vertical planes whose members
     # spread by this much or more across them (robust σ); a row found there leaves the far face.
+    # The spread is taken locally, in stretches this long along the wall (the median of theirs):
+    # a near wall drawn slightly bowed by the poses spreads over its whole length as a far face
+    # does, but not over a metre of it.
     row_in_far_face_sigma_m: float = 0.01
+    row_in_far_face_stretch_m: float = 1.0
     # A wall's final fit keeps only the points whose distance from it is within this many of their
     # own datasheet range σ (``Cloud.range_sigma_m``), that σ taken no smaller than
     # consistency_floor_m: a far face's plane can hold precise returns of something else inside
@@ -1071,6 +1075,27 @@ def _robust_sigma(points: FloatArray, f: _Fragment) -> float:
     return 1.4826 * float(np.median(np.abs(distance - np.median(distance))))
 
 
+def _local_sigma(points: FloatArray, f: _Fragment, stretch_m: float, min_points: int = 30) -> float:
+    """The spread of a wall plane's members across it, taken in stretches ``stretch_m`` long
+    along the wall (1.4826 × median absolute deviation about each stretch's median, m): the
+    median over the stretches with at least ``min_points`` members, the whole plane's
+    :func:`_robust_sigma` when none has. A bow along the wall (a near face drawn by poses a
+    centimetre off over its length) leaves it small; a far face's range noise does not."""
+    members = points[f.members]
+    distance = members @ f.normal - f.offset
+    along = members @ np.cross(UP, _plumb(f.normal))
+    stretch = np.floor((along - along.min()) / stretch_m).astype(np.int64)
+    order = np.argsort(stretch, kind="stable")
+    stretch, distance = stretch[order], distance[order]
+    starts = np.flatnonzero(np.r_[True, stretch[1:] != stretch[:-1]])
+    ends = np.r_[starts[1:], len(stretch)]
+    spreads = [
+        1.4826 * float(np.median(np.abs(d - np.median(d))))
+        for d in (distance[a:b] for a, b in zip(starts, ends, strict=True) if b - a >= min_points)
+    ]
+    return float(np.median(spreads)) if spreads else _robust_sigma(points, f)
+
+
 def _merge_same_surface(
     points: FloatArray,
     view: FloatArray | None,
@@ -1252,7 +1277,8 @@ def segment_planes(
         sin_v = np.sin(np.radians(params.vertical_tolerance_deg))
         for f in fragments:
             far_face = (
-                abs(float(f.normal[2])) <= sin_v and _robust_sigma(p, f) >= params.row_in_far_face_sigma_m
+                abs(float(f.normal[2])) <= sin_v
+                and _local_sigma(p, f, params.row_in_far_face_stretch_m) >= params.row_in_far_face_sigma_m
             )
             if not (far_face or _at_scanner_height(f, horizontal, params)):
                 taken[f.members] = True
