@@ -147,7 +147,8 @@ class SegmentationParams:
     same_surface_max_m: float = 0.2
     consistency_k: float = 3.0
     consistency_floor_m: float = 0.01
-    # A far face (a wall plane whose members spread by far_face_sigma_m or more, robust σ) is
+    # A far face (a wall plane whose members spread by far_face_sigma_m or more, robust σ in
+    # stretches of row_in_far_face_stretch_m along the wall) is
     # fitted, last, to its whole layer of returns: every point within its members' extent, seen
     # from its side, that no other plane holds but the scanner-height plane and parallel walls, within
     # consistency_k of its own σ across the plane (iterated), not only to its band.
@@ -1020,7 +1021,7 @@ def _fit_far_faces_to_layer(
     for i, (f, kind) in enumerate(zip(fragments, kinds, strict=True)):
         if kind != PlaneKind.WALL or f.horizontal_row or len(f.fit) < 3:
             continue
-        if _robust_sigma(points, f) < params.far_face_sigma_m:
+        if _local_sigma(points, f, params.row_in_far_face_stretch_m) < params.far_face_sigma_m:
             continue
         normal, offset = f.normal, f.offset
         members = points[f.members]
