@@ -67,10 +67,7 @@ def test_unmodified_library_reads_info_health_and_scans(emulator: RplidarEmulato
     assert right and abs(np.median(right) / 1000.0 - 1.2) < 0.1
     # stop_motor sent PWM 0: the motor stops once the emulator's thread has read the command,
     # which may be after disconnect() returned.
-    deadline = time.monotonic() + 5.0
-    while emulator.pwm != 0 and time.monotonic() < deadline:
-        time.sleep(0.01)
-    assert emulator.pwm == 0
+    _wait(lambda: emulator.pwm == 0, 5.0)
 
 
 def test_express_scan_capsules_parse(emulator: RplidarEmulator) -> None:
