@@ -430,7 +430,7 @@ def test_a_bowed_near_wall_is_not_a_far_face_but_a_far_face_is() -> None:
     near, near_plane = fragment(bow + rng.normal(0.0, 0.003, n))
     far, far_plane = fragment(rng.normal(0.0, 0.05, n))
     limit = SegmentationParams().row_in_far_face_sigma_m
-    stretch = SegmentationParams().row_in_far_face_stretch_m
+    stretch = SegmentationParams().far_face_stretch_m
     assert _robust_sigma(near, near_plane) > limit  # the whole wall's spread calls it far
     assert _local_sigma(near, near_plane, stretch) < 0.5 * limit
     assert _local_sigma(far, far_plane, stretch) > 3.0 * limit

@@ -125,11 +125,11 @@ class SegmentationParams:
     max_row_failures: int = 8
     # Rows are also searched among the near returns of far faces: vertical planes whose members
     # spread by this much or more across them (robust σ); a row found there leaves the far face.
-    # The spread is taken locally, in stretches this long along the wall (the median of theirs):
-    # a near wall drawn slightly bowed by the poses spreads over its whole length as a far face
-    # does, but not over a metre of it.
     row_in_far_face_sigma_m: float = 0.01
-    row_in_far_face_stretch_m: float = 1.0
+    # A plane's spread, wherever it tells a far face, is taken in stretches this long along the
+    # wall (the median of theirs): a near wall drawn slightly bowed by the poses spreads over its
+    # whole length as a far face does, but not over a metre of it.
+    far_face_stretch_m: float = 1.0
     # A wall's final fit keeps only the points whose distance from it is within this many of their
     # own datasheet range σ (``Cloud.range_sigma_m``), that σ taken no smaller than
     # consistency_floor_m: a far face's plane can hold precise returns of something else inside
@@ -148,7 +148,7 @@ class SegmentationParams:
     consistency_k: float = 3.0
     consistency_floor_m: float = 0.01
     # A far face (a wall plane whose members spread by far_face_sigma_m or more, robust σ in
-    # stretches of row_in_far_face_stretch_m along the wall) is
+    # stretches of far_face_stretch_m along the wall) is
     # fitted, last, to its whole layer of returns: every point within its members' extent, seen
     # from its side, that no other plane holds but the scanner-height plane and parallel walls, within
     # consistency_k of its own σ across the plane (iterated), not only to its band.
@@ -1021,7 +1021,7 @@ def _fit_far_faces_to_layer(
     for i, (f, kind) in enumerate(zip(fragments, kinds, strict=True)):
         if kind != PlaneKind.WALL or f.horizontal_row or len(f.fit) < 3:
             continue
-        if _local_sigma(points, f, params.row_in_far_face_stretch_m) < params.far_face_sigma_m:
+        if _local_sigma(points, f, params.far_face_stretch_m) < params.far_face_sigma_m:
             continue
         normal, offset = f.normal, f.offset
         members = points[f.members]
@@ -1279,7 +1279,7 @@ def segment_planes(
         for f in fragments:
             far_face = (
                 abs(float(f.normal[2])) <= sin_v
-                and _local_sigma(p, f, params.row_in_far_face_stretch_m) >= params.row_in_far_face_sigma_m
+                and _local_sigma(p, f, params.far_face_stretch_m) >= params.row_in_far_face_sigma_m
             )
             if not (far_face or _at_scanner_height(f, horizontal, params)):
                 taken[f.members] = True
