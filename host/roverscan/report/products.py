@@ -21,7 +21,7 @@ if TYPE_CHECKING:
     from roverscan.cloud.build import Cloud
     from roverscan.cloud.denoise import AlignResult, DenoiseResult
     from roverscan.process import StageTimer, SurveyMap
-    from roverscan.segment.planes import Segmentation
+    from roverscan.segment.planes import PlaneKind, Segmentation
 
 VIRTUAL_SCAN_POSITIONS = 6
 
@@ -92,6 +92,17 @@ def _align_each_rover(
     )
 
 
+def _planes_of(
+    segmentation: Segmentation, kinds: tuple[PlaneKind, ...]
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The indices of the segmentation's planes of ``kinds``, and every plane's normal and offset
+    (indexed by the points' labels), as the surface steps of ``roverscan.cloud.denoise`` take them."""
+    chosen = np.array([i for i, p in enumerate(segmentation.planes) if p.kind in kinds], dtype=np.int64)
+    normals = np.array([p.normal for p in segmentation.planes])
+    offsets = np.array([p.offset_m for p in segmentation.planes])
+    return chosen, normals, offsets
+
+
 def align_cloud(cloud: Cloud, segmentation: Segmentation) -> AlignResult | None:
     """Each stretch of each rover's track corrected against the wall planes
     (``roverscan.cloud.denoise.align_to_planes``); None for a cloud without per-point times or
@@ -100,11 +111,7 @@ def align_cloud(cloud: Cloud, segmentation: Segmentation) -> AlignResult | None:
 
     if cloud.stamps is None or cloud.range_sigma_m is None or not segmentation.planes:
         return None
-    walls = np.array(
-        [i for i, p in enumerate(segmentation.planes) if p.kind == PlaneKind.WALL], dtype=np.int64
-    )
-    normals = np.array([p.normal for p in segmentation.planes])
-    offsets = np.array([p.offset_m for p in segmentation.planes])
+    walls, normals, offsets = _planes_of(segmentation, (PlaneKind.WALL,))
     return _align_each_rover(cloud, segmentation.labels, normals, offsets, walls)
 
 
@@ -117,10 +124,7 @@ def denoise_cloud(cloud: Cloud, segmentation: Segmentation, aligned: AlignResult
 
     if cloud.range_sigma_m is None:
         raise ValueError("the cloud carries no range sigma")
-    surfaces = [PlaneKind.WALL, PlaneKind.FLOOR, PlaneKind.CEILING]
-    chosen = np.array([i for i, p in enumerate(segmentation.planes) if p.kind in surfaces], dtype=np.int64)
-    normals = np.array([p.normal for p in segmentation.planes])
-    offsets = np.array([p.offset_m for p in segmentation.planes])
+    chosen, normals, offsets = _planes_of(segmentation, (PlaneKind.WALL, PlaneKind.FLOOR, PlaneKind.CEILING))
     result = denoise_surfaces(
         cloud.points if aligned is None else aligned.points,
         segmentation.labels,
