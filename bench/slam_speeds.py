@@ -1,0 +1,106 @@
+"""ATE of the 2D SLAM when the built-in single-rover routes are driven at other speeds.
+
+The built-in routes all run at 0.25 m/s, so every other bench measures the SLAM at one speed. This
+one drives each world's one-rover route at each speed given (the rover's limit is 0.3 m/s), with
+the same seeds, and prints per run the SLAM's ATE (rms after rigid alignment against the true path
+at the scan stamps), the front end's alone (``loop_closure=False``) and the SLAM's error split along
+and across the true heading (as ``bench/slam_sim.py``); then per speed the mean ATE and the runs
+within 3 cm. A slower rover takes more scans per metre (5.5 revolutions a second whatever its
+speed), so what depends on the number of scans rather than on the distance shows here.
+
+    .venv/bin/python bench/slam_speeds.py [--speeds 0.12,0.18,0.25] [--worlds corridor,new-building]
+        [--seeds 1,2,3]
+
+Simulated sessions are cached in the temporary directory (roverscan-slam-speeds), keyed by world,
+speed and seed.
+"""
+
+from __future__ import annotations
+
+import argparse
+import pickle
+import tempfile
+from pathlib import Path
+
+import numpy as np
+
+from roverscan.config.team import default_team
+from roverscan.scoring import absolute_trajectory_error
+from roverscan.session.records import RoverStreams, TruePath
+from roverscan.sim.camera import CameraSettings
+from roverscan.sim.scenario import simulate_survey
+from roverscan.sim.world import World, load_world
+from roverscan.slam import SlamConfig, run_slam
+from slam_sim import WORLDS, along_cross_track_rms
+
+CACHE = Path(tempfile.gettempdir()) / "roverscan-slam-speeds"
+
+
+def at_speed(world: World, speed_mps: float) -> World:
+    """The world with every route driven at ``speed_mps``."""
+    teams = []
+    for team in world.teams:
+        routes = [route.model_copy(update={"speed_mps": speed_mps}) for route in team.rovers]
+        teams.append(team.model_copy(update={"rovers": routes}))
+    return world.model_copy(update={"teams": teams})
+
+
+def simulated(world_name: str, speed_mps: float, seed: int) -> tuple[RoverStreams, TruePath]:
+    """The first rover's streams and true path at that speed (cached between runs)."""
+    CACHE.mkdir(exist_ok=True)
+    cached = CACHE / f"{world_name}-{speed_mps:.3f}-{seed}.pickle"
+    if cached.exists():
+        streams, path = pickle.loads(cached.read_bytes())
+        return streams, path
+    rover = default_team(1)[0]
+    world = at_speed(load_world(world_name), speed_mps)
+    survey = simulate_survey(world, [rover], seed, camera=CameraSettings(fps=0.01))
+    streams, path = survey.streams[rover.id], survey.truth.paths[rover.id]
+    cached.write_bytes(pickle.dumps((streams, path)))
+    return streams, path
+
+
+def main() -> None:
+    """Run every world, speed and seed; print one line each and a summary per speed."""
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--speeds", default="0.12,0.18,0.25", help="comma-separated, m/s (at most 0.3)")
+    parser.add_argument("--worlds", default=",".join(WORLDS))
+    parser.add_argument("--seeds", default="1,2,3")
+    args = parser.parse_args()
+    speeds = [float(s) for s in args.speeds.split(",")]
+    if any(not 0 < s <= 0.3 for s in speeds):
+        raise SystemExit(f"--speeds: every speed must be in (0, 0.3] m/s, got {args.speeds}")
+    rover = default_team(1)[0]
+    mount = rover.horizontal_lidar.mount
+    print(
+        f"{'speed':>6} {'world':<22}{'seed':>5}{'scans':>7}{'SLAM':>9}{'front end':>11}"
+        f"{'along':>8}{'cross':>8}"
+    )
+    summary: dict[float, list[float]] = {s: [] for s in speeds}
+    for speed in speeds:
+        for world_name in args.worlds.split(","):
+            for seed in (int(s) for s in args.seeds.split(",")):
+                streams, path = simulated(world_name, speed, seed)
+                scans, odometry = streams.horizontal_scans, streams.odometry
+                result = run_slam(scans, odometry, mount, SlamConfig())
+                front = run_slam(scans, odometry, mount, SlamConfig(loop_closure=False))
+                ate = absolute_trajectory_error(result.stamps, result.poses, path).ate_rmse_m
+                ate_front = absolute_trajectory_error(front.stamps, front.poses, path).ate_rmse_m
+                along, cross = along_cross_track_rms(result.stamps, result.poses, path)
+                summary[speed].append(ate)
+                print(
+                    f"{speed:>6.2f} {world_name:<22}{seed:>5}{len(scans):>7}{100 * ate:>7.2f}cm"
+                    f"{100 * ate_front:>9.2f}cm{100 * along:>6.2f}cm{100 * cross:>6.2f}cm",
+                    flush=True,
+                )
+    print()
+    for speed, ates in summary.items():
+        values = np.array(ates)
+        print(
+            f"{speed:.2f} m/s: mean ATE {100 * values.mean():.2f} cm over {values.size} runs, "
+            f"{int(np.count_nonzero(values <= 0.03))} within 3 cm, largest {100 * values.max():.2f} cm"
+        )
+
+
+if __name__ == "__main__":
+    main()
