@@ -68,6 +68,13 @@ class WallParams:
     # the horizontal lidar sweeps a door's jamb face from near (σ 0.5 mm), while the room behind
     # the door, seen through it from 2–4 m (σ 2–4 cm), piles up by chance in some 2 cm window.
     jamb_max_sigma_m: float = 0.005
+    # Where a jamb face holds too few precise returns, the bound for those that place it instead
+    # (inside the wall's thickness, where the room behind is not); None: jamb_max_sigma_m. A door
+    # passed 1.2-1.3 m away shows its jamb faces at 1.4-1.6 m, where the RPLidar's σ steps from
+    # 0.5 mm to 1 % of the range: held to 5 mm, a face kept 2-3 of its returns and the row's
+    # strays placed the jamb (two-rover corridor seed 7 door-1 −2.8 cm on one SLAM's maps); up to
+    # 2 m (σ 2 cm) it keeps them all (docs/processing.md, round 19).
+    jamb_face_max_sigma_m: float | None = 0.02
     # A door passed once at 1.3 m shows each face in 3-5 precise returns, each of its own scan
     # and pose (±1.5 cm along the wall under the SLAM): three place a face 1.4 cm off (new
     # building door-6, two rovers seed 7), so a face takes at least four.
@@ -505,6 +512,7 @@ def _refine_with_reveals(
     precise: NDArray[np.bool_] | None = None,
     stamps: FloatArray | None = None,
     rover: NDArray[np.uint8] | None = None,
+    near_faces: NDArray[np.bool_] | None = None,
 ) -> None:
     """Heads and sills from the opening's own horizontal surfaces, where the lidars saw them.
 
@@ -513,7 +521,8 @@ def _refine_with_reveals(
     the thickness; the median height of their points is the head (sill), unbiased, where the
     lowest face point above the opening lies below the head by the range noise (the extreme of
     many noisy samples: 3 to 5 cm on the corridor's windows). ``precise`` marks the points whose
-    range σ is within ``jamb_max_sigma_m``; only they can place a door's jamb face.
+    range σ is within ``jamb_max_sigma_m``: they place a door's jamb face, or where a face has too
+    few of them, the points of ``near_faces`` (range σ within ``jamb_face_max_sigma_m``) do.
     ``stamps`` (the points' times) pair the precise returns of the two jambs: see ``_paired_width``;
     ``rover`` (which rover measured each point, a team's cloud) pairs only one rover's returns.
     """
@@ -526,12 +535,15 @@ def _refine_with_reveals(
             opening.head_m = float(np.median(head))
         if opening.kind == "door":
             # The jambs' faces, swept by the horizontal lidar through the door.
-            low = (depth > p.reveal_min_depth_m) & (z > 0.05) & (z < opening.head_m - p.jamb_margin_m)
-            if precise is not None:
-                low &= precise
+            on_faces = (depth > p.reveal_min_depth_m) & (z > 0.05) & (z < opening.head_m - p.jamb_margin_m)
+            low = on_faces if precise is None else on_faces & precise
             for side in ("start", "end"):
                 edge = opening.u_start_m if side == "start" else opening.u_end_m
-                face = _jamb_face(u[low & (np.abs(u - edge) < p.reveal_search_m)], p, precise is not None)
+                by_edge = np.abs(u - edge) < p.reveal_search_m
+                face = _jamb_face(u[low & by_edge], p, precise is not None)
+                if face is None and near_faces is not None:
+                    # Too few precise returns: those measured from near enough for a face.
+                    face = _jamb_face(u[on_faces & near_faces & by_edge], p, True)
                 if face is not None:
                     if side == "start":
                         opening.u_start_m = face
@@ -633,16 +645,19 @@ def wall_segments(
     (``grid_free_test``); it tells each face's observed side. ``source`` (the cloud's
     ``PointSource`` per point) tells the horizontal lidar's row, whose innermost point beside an
     opening is its jamb. ``range_sigma`` (the cloud's datasheet range σ per point) keeps a door's
-    jamb face to the precise returns; with it, ``stamps`` (the points' times) measure a door's
-    width from pairs of its jambs' returns seen together, by one rover where ``rover`` (the
-    cloud's rover per point, a team's cloud) tells them apart. The times (and rovers) also tell
-    the vertical lidar's scan lines and passes apart, which place a window's jambs
-    (``_jamb_from_lines``).
+    jamb faces, pairs and the row beside them to the precise returns (``jamb_max_sigma_m``; a face
+    with too few to those within ``jamb_face_max_sigma_m``); with it, ``stamps`` (the points'
+    times) measure a door's width from pairs of its jambs' returns seen together, by one rover
+    where ``rover`` (the cloud's rover per point, a team's cloud) tells them apart. The times (and
+    rovers) also tell the vertical lidar's scan lines and passes apart, which place a window's
+    jambs (``_jamb_from_lines``).
     """
     p = params or WallParams()
     pts = np.asarray(points, dtype=np.float64)
     # The points measured precisely enough to place a door's jamb face.
     precise_all = None if range_sigma is None else np.asarray(range_sigma) <= p.jamb_max_sigma_m
+    face_sigma = p.jamb_max_sigma_m if p.jamb_face_max_sigma_m is None else p.jamb_face_max_sigma_m
+    face_precise_all = None if range_sigma is None else np.asarray(range_sigma) <= face_sigma
     floor, ceiling = segmentation.floor, segmentation.ceiling
     floor_points = pts[floor.inliers] if floor is not None else np.zeros((0, 3))
     if len(floor_points) > 400_000:  # enough to tell a side; keeps large clouds fast
@@ -706,10 +721,19 @@ def wall_segments(
                 near = (depth > 0.0) & (depth < p.max_thickness_m)
                 near &= np.abs(pts @ seg_u_axis - 0.5 * (seg_u.min() + seg_u.max())) < 0.5 * (u_max - u_min)
                 precise = None if precise_all is None else precise_all[near]
+                near_faces = None if face_precise_all is None else face_precise_all[near]
                 times = None if stamps is None else np.asarray(stamps)[near]
                 by = None if rover is None else np.asarray(rover)[near]
                 _refine_with_reveals(
-                    openings, pts[near] @ seg_u_axis, depth[near], pts[near, 2] - z0, p, precise, times, by
+                    openings,
+                    pts[near] @ seg_u_axis,
+                    depth[near],
+                    pts[near, 2] - z0,
+                    p,
+                    precise,
+                    times,
+                    by,
+                    near_faces,
                 )
             segments.append(
                 WallSegment(
