@@ -73,7 +73,8 @@ class WallParams:
     # passed 1.2-1.3 m away shows its jamb faces at 1.4-1.6 m, where the RPLidar's σ steps from
     # 0.5 mm to 1 % of the range: held to 5 mm, a face kept 2-3 of its returns and the row's
     # strays placed the jamb (two-rover corridor seed 7 door-1 −2.8 cm on one SLAM's maps); up to
-    # 2 m (σ 2 cm) it keeps them all (docs/processing.md, round 19).
+    # 2 m (σ 2 cm) it keeps those deeper behind the wall's face than 3 σ (docs/processing.md,
+    # round 19).
     jamb_face_max_sigma_m: float | None = 0.02
     # A door passed once at 1.3 m shows each face in 3-5 precise returns, each of its own scan
     # and pose (±1.5 cm along the wall under the SLAM): three place a face 1.4 cm off (new
@@ -522,7 +523,8 @@ def _refine_with_reveals(
     lowest face point above the opening lies below the head by the range noise (the extreme of
     many noisy samples: 3 to 5 cm on the corridor's windows). ``precise`` marks the points whose
     range σ is within ``jamb_max_sigma_m``: they place a door's jamb face, or where a face has too
-    few of them, the points of ``near_faces`` (range σ within ``jamb_face_max_sigma_m``) do.
+    few of them, the points of ``near_faces`` do (range σ within ``jamb_face_max_sigma_m``, and
+    deeper behind the face than three of their σ: the wall's face seen from as far is not).
     ``stamps`` (the points' times) pair the precise returns of the two jambs: see ``_paired_width``;
     ``rover`` (which rover measured each point, a team's cloud) pairs only one rover's returns.
     """
@@ -721,7 +723,11 @@ def wall_segments(
                 near = (depth > 0.0) & (depth < p.max_thickness_m)
                 near &= np.abs(pts @ seg_u_axis - 0.5 * (seg_u.min() + seg_u.max())) < 0.5 * (u_max - u_min)
                 precise = None if precise_all is None else precise_all[near]
-                near_faces = None if face_precise_all is None else face_precise_all[near]
+                near_faces = None
+                if face_precise_all is not None and range_sigma is not None:
+                    # ... and lying deeper than three of their σ, where the wall's own face is not.
+                    sigma_near = np.asarray(range_sigma)[near]
+                    near_faces = face_precise_all[near] & (depth[near] > 3.0 * sigma_near)
                 times = None if stamps is None else np.asarray(stamps)[near]
                 by = None if rover is None else np.asarray(rover)[near]
                 _refine_with_reveals(
