@@ -39,7 +39,7 @@ from roverscan.scoring import absolute_trajectory_error, align_se2, true_poses_a
 from roverscan.session.records import RoverStreams, TruePath
 from roverscan.sim.camera import CameraSettings
 from roverscan.sim.scenario import simulate_survey
-from roverscan.sim.world import load_world
+from roverscan.sim.world import World, load_world
 from roverscan.slam import SlamConfig, run_slam
 from roverscan.slam.deskew import mount_pose_array
 from roverscan.slam.pipeline import facing_returns, odometry_track, scan_to_base
@@ -49,15 +49,27 @@ WORLDS = ("corridor", "featureless-corridor", "academic-block", "new-building")
 CACHE = Path(tempfile.gettempdir()) / "roverscan-slam-sim"
 
 
-def simulated(world_name: str, seed: int) -> tuple[RoverStreams, TruePath]:
-    """The first rover's streams and true path (cached between runs, keyed by world and seed)."""
+def at_speed(world: World, speed_mps: float) -> World:
+    """The world with every route driven at ``speed_mps``."""
+    teams = []
+    for team in world.teams:
+        routes = [route.model_copy(update={"speed_mps": speed_mps}) for route in team.rovers]
+        teams.append(team.model_copy(update={"rovers": routes}))
+    return world.model_copy(update={"teams": teams})
+
+
+def simulated(world_name: str, seed: int, speed_mps: float | None = None) -> tuple[RoverStreams, TruePath]:
+    """The first rover's streams and true path (cached between runs, keyed by world, seed and the
+    speed every route is driven at when ``speed_mps`` is given; the world's own speeds without)."""
     CACHE.mkdir(exist_ok=True)
-    cached = CACHE / f"{world_name}-{seed}.pickle"
+    speed = "" if speed_mps is None else f"-{speed_mps:.3f}mps"
+    cached = CACHE / f"{world_name}{speed}-{seed}.pickle"
     if cached.exists():
         streams, path = pickle.loads(cached.read_bytes())
         return streams, path
     rover = default_team(1)[0]
-    survey = simulate_survey(load_world(world_name), [rover], seed, camera=CameraSettings(fps=0.01))
+    world = load_world(world_name) if speed_mps is None else at_speed(load_world(world_name), speed_mps)
+    survey = simulate_survey(world, [rover], seed, camera=CameraSettings(fps=0.01))
     streams = survey.streams[rover.id]
     path = survey.truth.paths[rover.id]
     cached.write_bytes(pickle.dumps((streams, path)))

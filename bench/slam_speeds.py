@@ -11,53 +11,20 @@ speed), so what depends on the number of scans rather than on the distance shows
     .venv/bin/python bench/slam_speeds.py [--speeds 0.12,0.18,0.25] [--worlds corridor,new-building]
         [--seeds 1,2,3]
 
-Simulated sessions are cached in the temporary directory (roverscan-slam-speeds), keyed by world,
-speed and seed.
+Simulated sessions are cached as ``bench/slam_sim.py``'s (roverscan-slam-sim in the temporary
+directory), keyed by world, speed and seed.
 """
 
 from __future__ import annotations
 
 import argparse
-import pickle
-import tempfile
-from pathlib import Path
 
 import numpy as np
 
 from roverscan.config.team import default_team
 from roverscan.scoring import absolute_trajectory_error
-from roverscan.session.records import RoverStreams, TruePath
-from roverscan.sim.camera import CameraSettings
-from roverscan.sim.scenario import simulate_survey
-from roverscan.sim.world import World, load_world
 from roverscan.slam import SlamConfig, run_slam
-from slam_sim import WORLDS, along_cross_track_rms
-
-CACHE = Path(tempfile.gettempdir()) / "roverscan-slam-speeds"
-
-
-def at_speed(world: World, speed_mps: float) -> World:
-    """The world with every route driven at ``speed_mps``."""
-    teams = []
-    for team in world.teams:
-        routes = [route.model_copy(update={"speed_mps": speed_mps}) for route in team.rovers]
-        teams.append(team.model_copy(update={"rovers": routes}))
-    return world.model_copy(update={"teams": teams})
-
-
-def simulated(world_name: str, speed_mps: float, seed: int) -> tuple[RoverStreams, TruePath]:
-    """The first rover's streams and true path at that speed (cached between runs)."""
-    CACHE.mkdir(exist_ok=True)
-    cached = CACHE / f"{world_name}-{speed_mps:.3f}-{seed}.pickle"
-    if cached.exists():
-        streams, path = pickle.loads(cached.read_bytes())
-        return streams, path
-    rover = default_team(1)[0]
-    world = at_speed(load_world(world_name), speed_mps)
-    survey = simulate_survey(world, [rover], seed, camera=CameraSettings(fps=0.01))
-    streams, path = survey.streams[rover.id], survey.truth.paths[rover.id]
-    cached.write_bytes(pickle.dumps((streams, path)))
-    return streams, path
+from slam_sim import WORLDS, along_cross_track_rms, simulated
 
 
 def main() -> None:
@@ -80,7 +47,7 @@ def main() -> None:
     for speed in speeds:
         for world_name in args.worlds.split(","):
             for seed in (int(s) for s in args.seeds.split(",")):
-                streams, path = simulated(world_name, speed, seed)
+                streams, path = simulated(world_name, seed, speed)
                 scans, odometry = streams.horizontal_scans, streams.odometry
                 result = run_slam(scans, odometry, mount, SlamConfig())
                 front = run_slam(scans, odometry, mount, SlamConfig(loop_closure=False))
