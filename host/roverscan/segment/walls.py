@@ -725,7 +725,8 @@ def wall_segments(
                 precise = None if precise_all is None else precise_all[near]
                 near_faces = None
                 if face_precise_all is not None and range_sigma is not None:
-                    # ... and lying deeper than three of their σ, where the wall's own face is not.
+                    # For a face with too few precise returns: those within jamb_face_max_sigma_m
+                    # deeper than three of their σ (the wall's own face, seen from as far, is not).
                     sigma_near = np.asarray(range_sigma)[near]
                     near_faces = face_precise_all[near] & (depth[near] > 3.0 * sigma_near)
                 times = None if stamps is None else np.asarray(stamps)[near]
