@@ -69,13 +69,12 @@ class WallParams:
     # the door, seen through it from 2–4 m (σ 2–4 cm), piles up by chance in some 2 cm window.
     jamb_max_sigma_m: float = 0.005
     # Where a jamb face holds too few precise returns, the bound for those that place it instead
-    # (inside the wall's thickness, where the room behind is not); None: jamb_max_sigma_m. A door
-    # passed 1.2-1.3 m away shows its jamb faces at 1.4-1.6 m, where the RPLidar's σ steps from
-    # 0.5 mm to 1 % of the range: held to 5 mm, a face kept 2-3 of its returns and the row's
-    # strays placed the jamb (two-rover corridor seed 7 door-1 −2.8 cm on one SLAM's maps); up to
-    # 2 m (σ 2 cm) it keeps those deeper behind the wall's face than 3 σ (docs/processing.md,
-    # round 19).
-    jamb_face_max_sigma_m: float | None = 0.02
+    # (inside the wall's thickness, where the room behind is not). A door passed 1.2-1.3 m away
+    # shows its jamb faces at 1.4-1.6 m, where the RPLidar's σ steps from 0.5 mm to 1 % of the
+    # range: held to 5 mm, a face kept 2-3 of its returns and the row's strays placed the jamb
+    # (two-rover corridor seed 7 door-1 −2.8 cm on one SLAM's maps); up to 2 m (σ 2 cm) it keeps
+    # those deeper behind the wall's face than 3 σ (docs/processing.md, round 19).
+    jamb_face_max_sigma_m: float = 0.02
     # A door passed once at 1.3 m shows each face in 3-5 precise returns, each of its own scan
     # and pose (±1.5 cm along the wall under the SLAM): three place a face 1.4 cm off (new
     # building door-6, two rovers seed 7), so a face takes at least four.
@@ -658,8 +657,6 @@ def wall_segments(
     pts = np.asarray(points, dtype=np.float64)
     # The points measured precisely enough to place a door's jamb face.
     precise_all = None if range_sigma is None else np.asarray(range_sigma) <= p.jamb_max_sigma_m
-    face_sigma = p.jamb_max_sigma_m if p.jamb_face_max_sigma_m is None else p.jamb_face_max_sigma_m
-    face_precise_all = None if range_sigma is None else np.asarray(range_sigma) <= face_sigma
     floor, ceiling = segmentation.floor, segmentation.ceiling
     floor_points = pts[floor.inliers] if floor is not None else np.zeros((0, 3))
     if len(floor_points) > 400_000:  # enough to tell a side; keeps large clouds fast
@@ -724,11 +721,11 @@ def wall_segments(
                 near &= np.abs(pts @ seg_u_axis - 0.5 * (seg_u.min() + seg_u.max())) < 0.5 * (u_max - u_min)
                 precise = None if precise_all is None else precise_all[near]
                 near_faces = None
-                if face_precise_all is not None and range_sigma is not None:
+                if range_sigma is not None:
                     # For a face with too few precise returns: those within jamb_face_max_sigma_m
                     # deeper than three of their σ (the wall's own face, seen from as far, is not).
                     sigma_near = np.asarray(range_sigma)[near]
-                    near_faces = face_precise_all[near] & (depth[near] > 3.0 * sigma_near)
+                    near_faces = (sigma_near <= p.jamb_face_max_sigma_m) & (depth[near] > 3.0 * sigma_near)
                 times = None if stamps is None else np.asarray(stamps)[near]
                 by = None if rover is None else np.asarray(rover)[near]
                 _refine_with_reveals(
