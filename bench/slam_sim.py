@@ -21,7 +21,13 @@ slip's wander within and between the blind stretches is left (the simulator's sl
 with a 3 s correlation time, sim/motion.py). Positions once lost along the travel are not found
 again: what lies ahead is new map, and no loop closes along the corridors.
 
+``--camera 320x240@4`` simulates the webcam's frames as well (~0.1 s each to render: 2–5 min per
+survey) and runs the SLAM as the processing does, on the wheel odometry rescaled by the slip the
+floor views show (``slam.floor_odometry``) wherever the frames allow it; one more line per run says
+how many pairs of frames were used. The odometry column stays the wheels'.
+
     .venv/bin/python bench/slam_sim.py [--worlds corridor,academic-block] [--seeds 1,2,3] [--slip-bound]
+        [--camera 320x240@4]
 """
 
 from __future__ import annotations
@@ -42,6 +48,7 @@ from roverscan.sim.scenario import simulate_survey
 from roverscan.sim.world import World, load_world
 from roverscan.slam import SlamConfig, run_slam
 from roverscan.slam.deskew import mount_pose_array
+from roverscan.slam.floor_odometry import odometry_for_slam
 from roverscan.slam.pipeline import facing_returns, odometry_track, scan_to_base
 from roverscan.slam.se2 import relative
 
@@ -58,18 +65,22 @@ def at_speed(world: World, speed_mps: float) -> World:
     return world.model_copy(update={"teams": teams})
 
 
-def simulated(world_name: str, seed: int, speed_mps: float | None = None) -> tuple[RoverStreams, TruePath]:
-    """The first rover's streams and true path (cached between runs, keyed by world, seed and the
-    speed every route is driven at when ``speed_mps`` is given; the world's own speeds without)."""
+def simulated(
+    world_name: str, seed: int, speed_mps: float | None = None, camera: CameraSettings | None = None
+) -> tuple[RoverStreams, TruePath]:
+    """The first rover's streams and true path (cached between runs, keyed by world, seed, the
+    speed every route is driven at when ``speed_mps`` is given — the world's own speeds without —
+    and the webcam's frames when ``camera`` is given; without, almost none are rendered)."""
     CACHE.mkdir(exist_ok=True)
     speed = "" if speed_mps is None else f"-{speed_mps:.3f}mps"
-    cached = CACHE / f"{world_name}{speed}-{seed}.pickle"
+    frames = "" if camera is None else f"-camera{camera.text}"
+    cached = CACHE / f"{world_name}{speed}{frames}-{seed}.pickle"
     if cached.exists():
         streams, path = pickle.loads(cached.read_bytes())
         return streams, path
     rover = default_team(1)[0]
     world = load_world(world_name) if speed_mps is None else at_speed(load_world(world_name), speed_mps)
-    survey = simulate_survey(world, [rover], seed, camera=CameraSettings(fps=0.01))
+    survey = simulate_survey(world, [rover], seed, camera=camera or CameraSettings(fps=0.01))
     streams = survey.streams[rover.id]
     path = survey.truth.paths[rover.id]
     cached.write_bytes(pickle.dumps((streams, path)))
@@ -144,7 +155,13 @@ def main() -> None:
     parser.add_argument(
         "--slip-bound", action="store_true", help="also print the slip's cost in blind scans (truth)"
     )
+    parser.add_argument(
+        "--camera",
+        help="simulate the webcam's frames as WIDTHxHEIGHT@FPS (e.g. 320x240@4) and run the SLAM on the "
+        "odometry rescaled on the floor views where they allow it, as the processing does",
+    )
     args = parser.parse_args()
+    camera = CameraSettings.parse(args.camera) if args.camera else None
     rover = default_team(1)[0]
     print(
         f"{'world':<22}{'seed':>5}{'scans':>7}{'SLAM':>9}{'front end':>11}"
@@ -153,17 +170,19 @@ def main() -> None:
     warmed = False
     for world_name in args.worlds.split(","):
         for seed in (int(s) for s in args.seeds.split(",")):
-            streams, path = simulated(world_name, seed)
-            scans, odometry = streams.horizontal_scans, streams.odometry
+            streams, path = simulated(world_name, seed, camera=camera)
+            scans, wheels = streams.horizontal_scans, streams.odometry
+            odometry, config, floor = odometry_for_slam(streams, rover.camera.mount, SlamConfig())
             if not warmed:  # the process's first run also loads the compiled kernels: not timed
-                run_slam(scans, odometry, rover.horizontal_lidar.mount, SlamConfig())
+                run_slam(scans, odometry, rover.horizontal_lidar.mount, config)
                 warmed = True
             started = time.process_time()
-            result = run_slam(scans, odometry, rover.horizontal_lidar.mount, SlamConfig())
+            result = run_slam(scans, odometry, rover.horizontal_lidar.mount, config)
             rate = len(scans) / (time.process_time() - started)
-            front = run_slam(scans, odometry, rover.horizontal_lidar.mount, SlamConfig(loop_closure=False))
-            odo = np.array([(o.x, o.y, o.yaw) for o in odometry])
-            odo_stamps = np.array([o.stamp for o in odometry])
+            front_config = config.model_copy(update={"loop_closure": False})
+            front = run_slam(scans, odometry, rover.horizontal_lidar.mount, front_config)
+            odo = np.array([(o.x, o.y, o.yaw) for o in wheels])
+            odo_stamps = np.array([o.stamp for o in wheels])
             ate = absolute_trajectory_error(result.stamps, result.poses, path).ate_rmse_m
             ate_front = absolute_trajectory_error(front.stamps, front.poses, path).ate_rmse_m
             ate_odo = absolute_trajectory_error(odo_stamps, odo, path).ate_rmse_m
@@ -173,6 +192,14 @@ def main() -> None:
                 f"{100 * ate_odo:>8.1f}cm{len(result.loop_closures):>7}{rate:>9.0f}"
                 f"{100 * along:>6.1f}cm{100 * cross:>6.1f}cm"
             )
+            if floor is not None and camera is not None:
+                used = (
+                    f"{floor.pairs_used} of {floor.pairs} pairs of frames, slip scale {floor.scale_min:.3f}–"
+                    f"{floor.scale_max:.3f}"
+                    if floor.reason is None
+                    else f"not used: {floor.reason}"
+                )
+                print(f"{'':<27}floor odometry: {used}")
             if args.slip_bound:
                 blind, calibrated, own = slip_bound(streams, path, SlamConfig())
                 print(

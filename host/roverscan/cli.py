@@ -16,6 +16,7 @@ from roverscan.errors import RoverscanError
 from roverscan.progress import progress_bars
 
 if TYPE_CHECKING:
+    from roverscan.sim.camera import CameraSettings
     from roverscan.sim.world import World
 
 app = typer.Typer(
@@ -63,6 +64,15 @@ TeamOption = Annotated[
 ]
 ForceOption = Annotated[bool, typer.Option("--force", help="Overwrite an existing output.")]
 QuietOption = Annotated[bool, typer.Option("--quiet", "-q", help="No progress bars.")]
+CameraOption = Annotated[
+    str,
+    typer.Option(
+        "--camera",
+        help="Simulated webcam frames as WIDTHxHEIGHT@FPS. 320x240@4 or finer lets the processing "
+        "measure the wheels' slip on the floor (slower to simulate: ~0.1 s per frame).",
+    ),
+]
+DEFAULT_CAMERA = "160x120@2"
 
 
 def _world_and_team(world_name: str, rovers: int, team_file: Path | None) -> tuple[World, list[RoverConfig]]:
@@ -75,9 +85,16 @@ def _world_and_team(world_name: str, rovers: int, team_file: Path | None) -> tup
 
 
 def run_simulation(
-    world: World, team: list[RoverConfig], seed: int, out: Path, force: bool, quiet: bool
+    world: World,
+    team: list[RoverConfig],
+    seed: int,
+    out: Path,
+    force: bool,
+    quiet: bool,
+    camera: CameraSettings | None = None,
 ) -> Path:
-    """Simulate a survey and write it as a session directory."""
+    """Simulate a survey and write it as a session directory (``camera``: the simulated webcam's
+    frames, default :class:`~roverscan.sim.camera.CameraSettings`)."""
     from roverscan.session.truth import write_ground_truth
     from roverscan.session.writer import SessionWriter
     from roverscan.sim.scenario import simulate_survey
@@ -87,7 +104,7 @@ def run_simulation(
     if out.exists() and any(out.iterdir()) and not force:
         raise RoverscanError(f"{out}: already exists and is not empty; choose another --out or pass --force")
     with progress_bars(not quiet) as progress:
-        survey = simulate_survey(world, team, seed, progress=progress)
+        survey = simulate_survey(world, team, seed, progress=progress, camera=camera)
         progress("writing session", 0.0)
         with SessionWriter(
             out, force=force, start_time=survey.start_time, tool=f"roverscan {__version__}"
@@ -108,10 +125,14 @@ def simulate(
     team: TeamOption = None,
     force: ForceOption = False,
     quiet: QuietOption = False,
+    camera: CameraOption = DEFAULT_CAMERA,
 ) -> None:
     """Simulate a survey of a world and record it as a session (session.toml + one MCAP per rover)."""
+    from roverscan.sim.camera import CameraSettings
+
+    settings = CameraSettings.parse(camera)
     world_model, team_configs = _world_and_team(world, rovers, team)
-    run_simulation(world_model, team_configs, seed, out, force, quiet)
+    run_simulation(world_model, team_configs, seed, out, force, quiet, settings)
     typer.echo(f"session written to {out}")
 
 
@@ -207,17 +228,20 @@ def demo(
     out: Annotated[Path, typer.Option("--out", "-o", help="Output directory.")] = Path("survey-out"),
     force: ForceOption = False,
     quiet: QuietOption = False,
+    camera: CameraOption = DEFAULT_CAMERA,
 ) -> None:
     """Simulate a survey and process it in one go (session in OUT/session, products in OUT)."""
     from roverscan.process import process_session
     from roverscan.report.outdir import prepare_output_dir
+    from roverscan.sim.camera import CameraSettings
 
+    settings = CameraSettings.parse(camera)
     session = out / "session"
     world_model, team = _world_and_team(world, rovers, None)
     # Checks before anything is written: OUT is empty, or holds an earlier demo's products, or only
     # the session of a demo stopped before its products (then nothing but session files is replaced).
     prepare_output_dir(out, session, force=force or _only_a_demo_session(out, session))
-    run_simulation(world_model, team, seed, session, True, quiet)
+    run_simulation(world_model, team, seed, session, True, quiet, settings)
     with progress_bars(not quiet) as progress:
         report = process_session(session, out, force=True, progress=progress)
     _print_summary(report, out)

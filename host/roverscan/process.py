@@ -30,6 +30,7 @@ from roverscan.session.records import GroundTruth, RoverStreams
 if TYPE_CHECKING:
     from roverscan.cloud.build import Cloud
     from roverscan.slam import SlamResult
+    from roverscan.slam.floor_odometry import FloorOdometry
     from roverscan.slam.grid import OccupancyGrid
     from roverscan.team.merge import TeamMerge
 
@@ -69,6 +70,9 @@ class RoverMap:
     streams: RoverStreams
     slam: SlamResult
     cloud: Cloud
+    # The wheel odometry rescaled on the webcam's floor views, or why it could not be (None: the
+    # session has no camera frames).
+    floor: FloorOdometry | None = None
 
 
 @dataclass
@@ -105,10 +109,22 @@ def map_rover(
     voxel_m: float,
     progress: ProgressCallback,
 ) -> RoverMap:
-    """SLAM on the horizontal scans, then the rover's 3D cloud from both lidars (eq. 2–4)."""
+    """SLAM on the horizontal scans, then the rover's 3D cloud from both lidars (eq. 2–4).
+
+    Where the webcam's frames show the floor well enough, the wheel odometry the SLAM is given is
+    first rescaled by the slip they show (``roverscan.slam.floor_odometry``)."""
     from roverscan.cloud.build import build_cloud
     from roverscan.slam import SlamConfig, run_slam
+    from roverscan.slam.floor_odometry import odometry_for_slam
 
+    with timer.run("floor odometry"):
+
+        def floor_progress(done: int, total: int) -> None:
+            progress(f"floor odometry {rover_id}", done / max(total, 1))
+
+        odometry, slam_config, floor = odometry_for_slam(
+            streams, config.camera.mount, SlamConfig(), progress=floor_progress
+        )
     with timer.run("slam"):
 
         def slam_progress(done: int, total: int) -> None:
@@ -116,16 +132,16 @@ def map_rover(
 
         slam = run_slam(
             streams.horizontal_scans,
-            streams.odometry or None,
+            odometry,
             config.horizontal_lidar.mount,
-            SlamConfig(),
+            slam_config,
             progress=slam_progress,
         )
         progress(f"SLAM {rover_id}", 1.0)
     with timer.run("cloud"):
         cloud = build_cloud(streams, config, slam.pose_at, voxel_m=voxel_m)
         progress(f"3D cloud {rover_id}", 1.0)
-    return RoverMap(rover_id, config, streams, slam, cloud)
+    return RoverMap(rover_id, config, streams, slam, cloud, floor)
 
 
 def combine_rovers(rover_maps: list[RoverMap]) -> SurveyMap:
@@ -172,6 +188,7 @@ def rover_entry(rover: RoverMap) -> dict[str, Any]:
         "duration_s": float(streams.horizontal_scans[-1].stamp - streams.horizontal_scans[0].stamp),
         "degenerate_scans": int(np.sum(slam.degeneracy < DEGENERACY_RATIO)),
         "cloud_points": len(rover.cloud.points),
+        "floor_odometry": rover.floor.summary() if rover.floor is not None else None,
     }
 
 

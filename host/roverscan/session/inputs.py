@@ -28,7 +28,7 @@ from roverscan.session.bags import read_bare_mcap, read_ros_bag
 from roverscan.session.carmen import read_carmen
 from roverscan.session.manifest import SESSION_FILE
 from roverscan.session.reader import MCAP_MAGIC, SessionReader
-from roverscan.session.records import LaserScan, Odometry
+from roverscan.session.records import CameraInfo, CompressedImage, LaserScan, Odometry
 
 log = logging.getLogger(__name__)
 
@@ -54,6 +54,10 @@ class SlamInput:
     undecodable: int = 0
     read_warnings: list[str] = field(default_factory=list)  # the reader's (a truncated recording)
     undecodable_first: str = ""  # the first line that could not be read, when the reader names it
+    # A session's webcam, for the odometry rescaled on the floor (``slam.floor_odometry``).
+    images: list[CompressedImage] = field(default_factory=list)
+    camera_info: CameraInfo | None = None
+    camera_mount: Mount | None = None
 
     def warnings(self) -> list[str]:
         """One line per kind of problem cleaned away."""
@@ -147,6 +151,8 @@ def open_slam_input(path: str | Path, rover: str | None = None, scan_topic: str 
     result.undecodable_first = first_bad
     if kind == "session":
         result.read_warnings = list(reader.warnings)
+        result.images, result.camera_info = streams.images, streams.camera_info
+        result.camera_mount = reader.rover_config(chosen).camera.mount
     for line in result.warnings():
         log.warning("%s", line)
     return result

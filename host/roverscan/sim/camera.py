@@ -56,6 +56,30 @@ class CameraSettings:
     noise_sigma: float = 2.0  # grey levels, before compression
     max_range_m: float = 60.0
 
+    @classmethod
+    def parse(cls, text: str) -> CameraSettings:
+        """Settings from ``WIDTHxHEIGHT@FPS`` (e.g. ``320x240@4``), the rest at their defaults."""
+        size, at, rate = text.strip().partition("@")
+        width, x, height = size.partition("x")
+        try:
+            settings = cls(width_px=int(width), height_px=int(height), fps=float(rate))
+        except ValueError:
+            settings = None
+        if not at or not x or settings is None:
+            raise RoverscanError(f"camera '{text}': give the frames as WIDTHxHEIGHT@FPS, e.g. 320x240@4")
+        if not (
+            8 <= settings.width_px <= 1920 and 6 <= settings.height_px <= 1440 and 0 < settings.fps <= 30
+        ):
+            raise RoverscanError(
+                f"camera '{text}': frames must be 8–1920 × 6–1440 px at more than 0 and at most 30 fps"
+            )
+        return settings
+
+    @property
+    def text(self) -> str:
+        """The ``WIDTHxHEIGHT@FPS`` form :meth:`parse` reads."""
+        return f"{self.width_px}x{self.height_px}@{self.fps:g}"
+
 
 @dataclass(frozen=True)
 class PinholeModel:

@@ -36,6 +36,7 @@ from roverscan.slam.evaluation import (
     relation_errors,
     relative_pose_errors,
 )
+from roverscan.slam.floor_odometry import FLOOR_ODOMETRY_SLAM_SETTINGS, floor_scaled_odometry
 from roverscan.slam.pipeline import SlamResult, run_slam
 
 bench_app = typer.Typer(help="Benchmarks of the processing against references.", no_args_is_help=True)
@@ -90,12 +91,32 @@ def slam(
     scan_topic: Annotated[str | None, typer.Option(help="LaserScan topic of a bag.")] = None,
     odometry: Annotated[bool, typer.Option(help="Use the input's odometry as a prior.")] = True,
     loop_closure: Annotated[bool, typer.Option(help="Pose-graph back end with loop closure.")] = True,
+    floor: Annotated[
+        bool,
+        typer.Option(
+            help="Rescale a session's wheel odometry by the slip its webcam frames show on the floor "
+            "(frames of 320×240 or finer, 4 fps or more), as `roverscan process` does."
+        ),
+    ] = True,
 ) -> None:
     """Run the 2D SLAM on a recording and write its trajectory (and map)."""
     data = _open_input(input, rover, scan_topic)
     config = config_for(data).model_copy(update={"loop_closure": loop_closure})
+    prior = data.odometry if odometry else None
+    if prior and floor and data.images and data.camera_mount is not None:
+        rescaled = floor_scaled_odometry(prior, data.images, data.camera_info, data.camera_mount)
+        if rescaled.reason is None:
+            prior = rescaled.odometry
+            config = config.model_copy(update=FLOOR_ODOMETRY_SLAM_SETTINGS)
+            typer.echo(
+                f"floor odometry: {rescaled.pairs_used} of {rescaled.pairs} pairs of frames, wheels' travel "
+                f"{rescaled.travel_wheels_m:.2f} m -> {rescaled.travel_corrected_m:.2f} m",
+                err=True,
+            )
+        else:
+            typer.echo(f"floor odometry not used: {rescaled.reason}", err=True)
     started = time.perf_counter()
-    result = run_slam(data.scans, data.odometry if odometry else None, data.lidar_mount, config)
+    result = run_slam(data.scans, prior, data.lidar_mount, config)
     elapsed = time.perf_counter() - started
     write_tum(out, data.stamp_texts, result.poses)
     if map is not None:
