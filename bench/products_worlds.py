@@ -1,7 +1,7 @@
 """Every measured dimension of every built-in world against its truth, one rover per survey.
 
     nice .venv/bin/python bench/products_worlds.py [--worlds corridor,academic-block]
-        [--seeds 7,1] [--cache DIR] [--keep DIR]
+        [--seeds 7,1] [--cache DIR] [--keep DIR] [--true-poses] [--camera 320x240@4]
 
 Each world is simulated with one rover (its first team's first route) for each seed and processed
 by ``process_session``. One table lists every dimension the report scored against the world
@@ -18,6 +18,10 @@ and largest error).
 same recordings and the same maps (the 3D cloud is built again from the cached trajectory; delete
 the .pkl files to map again with the current SLAM); ``--keep DIR`` keeps each run's products
 (DIR/WORLD-SEED/report.json and the rest).
+
+``--camera 320x240@4`` simulates the webcam's frames finely enough for the floor odometry
+(docs/slam.md, "Floor odometry"), which ``process_session`` then uses; simulating takes 1.5–5 min
+a session instead of under one. Give it a --cache of its own.
 
 ``--true-poses`` builds every rover's cloud from its true path (expressed in the SLAM's map frame
 by the inverse of the ATE alignment, so the SLAM's 2D map still lines up) instead of the SLAM
@@ -45,6 +49,7 @@ from roverscan.config.team import default_team
 from roverscan.process import process_session
 from roverscan.scoring import DIMENSION_TARGETS, dimension_kind, survey_to_world, true_poses_at
 from roverscan.session.reader import SessionReader
+from roverscan.sim.camera import CameraSettings
 from roverscan.sim.world import load_world
 
 WORLDS = ("corridor", "academic-block", "new-building", "featureless-corridor")
@@ -164,9 +169,15 @@ def slam_cached(directory: Path | None) -> Iterator[None]:
 
 
 def run_world(
-    world: str, seed: int, cache: Path | None, keep: Path | None, true_poses: bool = False
+    world: str,
+    seed: int,
+    cache: Path | None,
+    keep: Path | None,
+    true_poses: bool = False,
+    camera: CameraSettings | None = None,
 ) -> tuple[dict[str, Any], float]:
-    """Simulate (or reuse a cached session) and process one world; the report and processing CPU s."""
+    """Simulate (or reuse a cached session) and process one world; the report and processing CPU s
+    (``camera``: the simulated webcam's frames, default ``CameraSettings()``)."""
     from roverscan.cli import run_simulation
 
     with tempfile.TemporaryDirectory() as tmp:
@@ -175,7 +186,7 @@ def run_world(
         if not (session / "session.toml").exists() and not any(session.glob("*.mcap")):
             if session.exists():
                 shutil.rmtree(session)
-            run_simulation(load_world(world), default_team(1), seed, session, True, True)
+            run_simulation(load_world(world), default_team(1), seed, session, True, True, camera)
         if run_dir.exists():
             shutil.rmtree(run_dir)
         cpu = time.process_time()
@@ -225,11 +236,17 @@ def main() -> None:
     parser.add_argument(
         "--true-poses", action="store_true", help="build the clouds from the true paths, not the SLAM's"
     )
+    parser.add_argument(
+        "--camera",
+        help="simulate the webcam's frames as WIDTHxHEIGHT@FPS (320x240@4: frames the floor odometry "
+        "uses; give it its own --cache, the sessions are cached by world and seed only)",
+    )
     args = parser.parse_args()
+    camera = CameraSettings.parse(args.camera) if args.camera else None
     figures: list[Figure] = []
     for world in args.worlds.split(","):
         for seed in (int(s) for s in args.seeds.split(",")):
-            report, cpu = run_world(world, seed, args.cache, args.keep, args.true_poses)
+            report, cpu = run_world(world, seed, args.cache, args.keep, args.true_poses, camera)
             ate = report["rovers"][0].get("ate_rmse_m", float("nan"))
             t = report["timings_s"]
             noise = report["cloud"].get("wall_range_noise_rms_m", float("nan"))

@@ -56,6 +56,8 @@ class FloorOdometryParams:
     min_moving_step_m: float = 0.005  # a pair counts as moving when the wheels went this far
     min_used_share: float = 0.5  # of the moving pairs, else the wheels are kept
     min_correlation: float = 0.6
+    ecc_iterations: int = 30  # the registration's iteration limit and convergence threshold
+    ecc_epsilon: float = 1e-4
     gate_m: float = 0.006
     gate_fraction: float = 0.1
     frame_sigma_m: float = 0.003  # one frame's registration error along the travel
@@ -223,7 +225,7 @@ def register_pairs(
     eligible = (steps <= params.max_step_m) & (np.diff(stamps) <= params.max_gap_s)
     travel = np.full(pairs, np.nan)
     used = np.zeros(pairs, dtype=bool)
-    criteria = (cv2.TERM_CRITERIA_EPS | cv2.TERM_CRITERIA_COUNT, 100, 1e-6)
+    criteria = (cv2.TERM_CRITERIA_EPS | cv2.TERM_CRITERIA_COUNT, params.ecc_iterations, params.ecc_epsilon)
     previous: NDArray[np.float32] | None = None
     for k, image in enumerate(inside):
         if progress is not None and k % 200 == 0:
