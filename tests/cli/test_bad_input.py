@@ -33,6 +33,13 @@ def test_unknown_world(tmp_path: Path) -> None:
     assert not (tmp_path / "s").exists()
 
 
+@pytest.mark.parametrize("camera", ["big", "320x240", "320x240@0"])
+def test_bad_camera_frames(tmp_path: Path, camera: str) -> None:
+    result = roverscan("simulate", "--out", str(tmp_path / "s"), "--camera", camera)
+    assert_one_line_error(result, f"camera '{camera}'", "WIDTHxHEIGHT@FPS" if "@" not in camera else "fps")
+    assert not (tmp_path / "s").exists()
+
+
 def test_malformed_world_file(tmp_path: Path) -> None:
     bad = tmp_path / "bad.toml"
     bad.write_text('name = "bad"\n[[walls]]\npoints = [[0, 0]]\n')

@@ -1,0 +1,56 @@
+"""A session simulated with frames fine enough for the floor odometry, processed end to end."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+from typer.testing import CliRunner
+
+from roverscan.cli import app
+from roverscan.process import process_session
+
+FIXTURES = Path(__file__).resolve().parents[1] / "fixtures"
+
+
+def _simulate(out: Path, *camera: str) -> Path:
+    world = str(FIXTURES / "short-corridor.toml")
+    args = ["simulate", "--world", world, "--rovers", "1", "--seed", "3", "--out", str(out), "--quiet"]
+    result = CliRunner().invoke(app, [*args, *camera])
+    assert result.exit_code == 0, result.output
+    return out
+
+
+@pytest.fixture(scope="module")
+def fine_session(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    return _simulate(tmp_path_factory.mktemp("floor") / "s", "--camera", "320x240@4")
+
+
+def test_process_uses_the_floor_views(fine_session: Path, tmp_path: Path) -> None:
+    report = process_session(fine_session, tmp_path / "out")
+    (rover,) = report["rovers"]
+    floor = rover["floor_odometry"]
+    assert floor["reason"] is None, floor
+    assert floor["pairs_used"] >= 0.5 * floor["pairs"] > 0
+    # The simulated wheels slip a few per cent long; the floor shortens their travel.
+    assert floor["travel_corrected_m"] < floor["travel_wheels_m"]
+    assert rover["ate_rmse_m"] < 0.03
+    assert report["timings_s"]["floor odometry"] > 0
+
+
+def test_slam_command_says_whether_it_used_the_floor(fine_session: Path, tmp_path: Path) -> None:
+    runner = CliRunner()
+    used = runner.invoke(app, ["slam", str(fine_session), "--out", str(tmp_path / "a.tum")])
+    assert used.exit_code == 0, used.output
+    assert "floor odometry:" in used.output and "pairs of frames" in used.output
+    kept = runner.invoke(app, ["slam", str(fine_session), "--out", str(tmp_path / "b.tum"), "--no-floor"])
+    assert kept.exit_code == 0, kept.output
+    assert "floor odometry" not in kept.output
+    assert (tmp_path / "a.tum").read_text() != (tmp_path / "b.tum").read_text()
+
+
+def test_default_frames_keep_the_wheels(tmp_path: Path) -> None:
+    session = _simulate(tmp_path / "s")
+    result = CliRunner().invoke(app, ["slam", str(session), "--out", str(tmp_path / "t.tum")])
+    assert result.exit_code == 0, result.output
+    assert "floor odometry not used: frames too coarse" in result.output
