@@ -46,7 +46,7 @@ def corridor_stretch() -> tuple[list[CompressedImage], CameraInfo, list[Odometry
 
 def _travel(odometry: list[Odometry], stamps: np.ndarray, t0: float, t1: float) -> float:
     poses = np.array([(o.x, o.y, o.yaw) for o in odometry])
-    length = _path_length(np.array([o.stamp for o in odometry]), poses)
+    length = _path_length(poses)
     return float(np.interp(t1, stamps, length) - np.interp(t0, stamps, length))
 
 
@@ -114,3 +114,18 @@ def test_camera_settings_text() -> None:
     for bad in ("320x240", "320@4", "axb@c", "0x240@4", "320x240@0"):
         with pytest.raises(RoverscanError, match="camera"):
             CameraSettings.parse(bad)
+
+
+def test_the_view_follows_the_lens_distortion() -> None:
+    import cv2
+
+    info = PinholeModel.scaled(ROVER, CameraSettings(320, 240)).camera_info(0.0)
+    lens = dataclasses.replace(info, d=(-0.2, 0.05, 0.0, 0.0, 0.0))
+    plain = FloorView(info, ROVER.camera.mount, FloorOdometryParams())
+    bent = FloorView(lens, ROVER.camera.mount, FloorOdometryParams())
+    both = (plain.map_u > 0) & (bent.map_u > 0)
+    assert np.abs(bent.map_u - plain.map_u)[both].max() > 1.0  # pixels moved by the lens
+    k = np.array(info.k).reshape(3, 3)
+    distorted = np.stack([bent.map_u[both], bent.map_v[both]], axis=-1).reshape(-1, 1, 2).astype(np.float64)
+    undone = cv2.undistortPoints(distorted, k, np.array(lens.d), P=k).reshape(-1, 2)
+    np.testing.assert_allclose(undone, np.stack([plain.map_u[both], plain.map_v[both]], axis=-1), atol=0.05)

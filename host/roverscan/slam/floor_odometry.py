@@ -108,11 +108,12 @@ class FloorView:
     """The bird's-eye grid of the floor ahead and where each of its cells lies in a frame.
 
     Grid row r holds the floor at x = far − r·cell, column c at y = half_width − c·cell
-    (``base_link``, x forward, y left); ``ground_of_pixel`` maps grid (column, row) to (x, y).
+    (``base_link``, x forward, y left). Each cell is projected into the frame through the
+    camera's intrinsics and lens distortion (``CameraInfo`` k and d, OpenCV's plumb-bob model).
     """
 
     def __init__(self, info: CameraInfo, mount: Mount, params: FloorOdometryParams) -> None:
-        fx, cx, fy, cy = info.k[0], info.k[2], info.k[4], info.k[5]
+        fx, fy = info.k[0], info.k[4]
         if not (fx > 0 and fy > 0 and info.width > 0 and info.height > 0):
             raise RoverscanError(f"camera info at {info.stamp:.3f} s has no usable intrinsics (k = {info.k})")
         self.cell = max(params.min_cell_m, 1.0 / fx)
@@ -126,15 +127,23 @@ class FloorView:
         ground = np.stack([gx, gy, np.zeros_like(gx)], axis=-1) - origin
         in_camera = ground @ rotation  # camera frame: x along the optical axis, y left, z up
         depth = in_camera[..., 0]
-        with np.errstate(divide="ignore", invalid="ignore"):
-            u = cx - fx * in_camera[..., 1] / depth
-            v = cy - fy * in_camera[..., 2] / depth
+        import cv2
+
+        # OpenCV's optical frame: x right, y down, z along the axis.
+        optical = np.stack([-in_camera[..., 1], -in_camera[..., 2], depth], axis=-1).reshape(-1, 1, 3)
+        in_front = depth.reshape(-1) > 0.05
+        pixels = np.full((optical.shape[0], 2), -10.0)
+        if np.any(in_front):
+            k = np.array(info.k, dtype=np.float64).reshape(3, 3)
+            projected, _ = cv2.projectPoints(
+                optical[in_front], np.zeros(3), np.zeros(3), k, np.array(info.d, dtype=np.float64)
+            )
+            pixels[in_front] = projected.reshape(-1, 2)
+        u, v = pixels[:, 0].reshape(depth.shape), pixels[:, 1].reshape(depth.shape)
         inside = (depth > 0.05) & (u >= 1) & (u <= info.width - 2) & (v >= 1) & (v <= info.height - 2)
         self.visible = float(np.mean(inside))
         self.map_u = np.where(inside, u, -10.0).astype(np.float32)
         self.map_v = np.where(inside, v, -10.0).astype(np.float32)
-        import cv2
-
         # Cells whose neighbourhood is all in view: a registration moves the grid by a few cells.
         border = max(3, round(0.03 / self.cell))
         self.mask = cv2.erode(inside.astype(np.uint8), np.ones((2 * border + 1, 2 * border + 1), np.uint8))
@@ -178,7 +187,7 @@ def _decode(image: CompressedImage) -> NDArray[np.uint8] | None:
     return None if gray is None else np.asarray(gray, dtype=np.uint8)
 
 
-def _path_length(stamps: FloatArray, poses: FloatArray) -> FloatArray:
+def _path_length(poses: FloatArray) -> FloatArray:
     """Signed travel along the odometry's own heading, cumulative at each report."""
     steps = np.diff(poses[:, :2], axis=0)
     heading = poses[:-1, 2] + 0.5 * np.diff(np.unwrap(poses[:, 2]))
@@ -339,7 +348,7 @@ def floor_scaled_odometry(
     reports = sorted(odometry, key=lambda o: o.stamp)
     stamps = np.array([o.stamp for o in reports], dtype=np.float64)
     poses = np.array([(o.x, o.y, o.yaw) for o in reports], dtype=np.float64)
-    total = float(np.abs(np.diff(_path_length(stamps, poses))).sum()) if len(reports) > 1 else 0.0
+    total = float(np.abs(np.diff(_path_length(poses))).sum()) if len(reports) > 1 else 0.0
 
     def unchanged(reason: str, frames: int = 0, pairs: int = 0) -> FloorOdometry:
         return FloorOdometry(list(odometry), frames, pairs, 0, 1.0, 1.0, total, total, reason)
@@ -370,7 +379,7 @@ def floor_scaled_odometry(
             len(frame_stamps),
             pairs,
         )
-    length = _path_length(stamps, poses)
+    length = _path_length(poses)
     wheel_at_frames = np.interp(frame_stamps, stamps, length)
     scale_at_frames = smooth_scale(frame_stamps, np.diff(wheel_at_frames), floor_travel, used, p)
     midpoints = 0.5 * (stamps[1:] + stamps[:-1])
