@@ -6,7 +6,10 @@ error and squared Mahalanobis error χ² = eᵀΩe of every loop edge and of eve
 edge (χ² of a consistent 3-dof edge averages 3), and the worst edges with the turn rate at their
 keyframes — so an over-confident edge, or one made from a distorted scan, shows by name.
 
-    .venv/bin/python bench/slam_edges.py new-building 2 [--worst 8]
+    .venv/bin/python bench/slam_edges.py new-building 2 [--worst 8] [--camera 320x240@4]
+
+``--camera`` simulates the webcam's frames too and runs the SLAM on the floor odometry where they
+allow it, as the processing does (``bench/slam_sim.py --camera``).
 """
 
 from __future__ import annotations
@@ -19,8 +22,10 @@ import numpy as np
 import roverscan.slam.pipeline as pipeline
 from roverscan.config.team import default_team
 from roverscan.scoring import absolute_trajectory_error, true_poses_at
+from roverscan.sim.camera import CameraSettings
 from roverscan.slam import SlamConfig, run_slam
 from roverscan.slam.backend import KeyframeGraph
+from roverscan.slam.floor_odometry import odometry_for_slam
 from roverscan.slam.se2 import relative, wrap_angle
 from slam_sim import simulated
 
@@ -48,15 +53,19 @@ def main() -> None:
     parser.add_argument("world")
     parser.add_argument("seed", type=int)
     parser.add_argument("--worst", type=int, default=6)
+    parser.add_argument("--camera", help="simulate the webcam's frames as WIDTHxHEIGHT@FPS (floor odometry)")
     args = parser.parse_args()
-    streams, path = simulated(args.world, args.seed)
-    mount = default_team(1)[0].horizontal_lidar.mount
-    scans, odometry = streams.horizontal_scans, streams.odometry
+    camera = CameraSettings.parse(args.camera) if args.camera else None
+    streams, path = simulated(args.world, args.seed, camera=camera)
+    rover = default_team(1)[0]
+    mount = rover.horizontal_lidar.mount
+    scans = streams.horizontal_scans
+    odometry, config, _ = odometry_for_slam(streams, rover.camera.mount, SlamConfig())
     pipeline.KeyframeGraph = RecordedKeyframeGraph  # type: ignore[misc]
-    result = run_slam(scans, odometry, mount, SlamConfig())
+    result = run_slam(scans, odometry, mount, config)
     graph = RecordedKeyframeGraph.last
     assert graph is not None
-    front = run_slam(scans, odometry, mount, SlamConfig(loop_closure=False))
+    front = run_slam(scans, odometry, mount, config.model_copy(update={"loop_closure": False}))
     key_scans = np.array(graph.scan_index)
     truth = true_poses_at(path, result.stamps[key_scans])
     front_poses = result.front_end_poses if result.front_end_poses is not None else result.poses
