@@ -4,6 +4,7 @@ map against the true walls, the dimensions, and what merging costs.
     .venv/bin/python bench/team_merge.py [--worlds W ...] [--seed 7]
                                          [--rovers 2[,3]]   (new-building also has 3-rover routes)
                                          [--cache DIR] [--products] [--seeds 7,1,8]
+                                         [--camera 320x240@4]   (frames for the floor odometry)
 
 The delivered merged products of every team session (all built-in worlds, 2 rovers, and the new
 building with 3), seeds 7, 1 and 8, in one run:
@@ -64,6 +65,7 @@ from roverscan.process import (
 from roverscan.progress import silent
 from roverscan.scoring import DIMENSION_TARGETS, dimension_kind, survey_to_world, wall_cloud_error
 from roverscan.session.reader import SessionReader
+from roverscan.sim.camera import CameraSettings
 from roverscan.sim.world import World, load_world, wall_slabs
 from roverscan.slam.se2 import compose
 from roverscan.team.scoring import score_merge
@@ -287,7 +289,13 @@ def main() -> None:
         help="team sizes, comma-separated (a world without routes for one is skipped)",
     )
     parser.add_argument("--cache", type=Path, default=None, help="keep and reuse sessions and maps here")
+    parser.add_argument(
+        "--camera",
+        help="simulate the webcam's frames as WIDTHxHEIGHT@FPS (320x240@4: frames the floor odometry "
+        "uses; give it its own --cache, the sessions are cached by world, team size and seed only)",
+    )
     args = parser.parse_args()
+    camera = CameraSettings.parse(args.camera) if args.camera else None
     import open3d  # noqa: F401  (imported once up front, as writing the products does anyway)
 
     from roverscan.cli import run_simulation
@@ -305,7 +313,7 @@ def main() -> None:
             run_dir = (args.cache or Path(tmp)) / f"{name}-r{rovers}-s{seed}"
             session = run_dir / "session"
             if not (session / "session.toml").exists():
-                run_simulation(world, default_team(rovers), seed, session, True, True)
+                run_simulation(world, default_team(rovers), seed, session, True, True, camera)
             reader = SessionReader(session)
             truth = reader.ground_truth()
             maps, mapping_s, mapping_cpu_s = mapped_rovers(reader, run_dir, args.cache is not None)
