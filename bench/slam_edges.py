@@ -60,7 +60,9 @@ def main() -> None:
     rover = default_team(1)[0]
     mount = rover.horizontal_lidar.mount
     scans = streams.horizontal_scans
-    odometry, config, _ = odometry_for_slam(streams, rover.camera.mount, SlamConfig())
+    odometry, config, _ = odometry_for_slam(
+        streams.odometry, streams.images, streams.camera_info, rover.camera.mount, SlamConfig()
+    )
     pipeline.KeyframeGraph = RecordedKeyframeGraph  # type: ignore[misc]
     result = run_slam(scans, odometry, mount, config)
     graph = RecordedKeyframeGraph.last

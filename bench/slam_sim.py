@@ -172,7 +172,9 @@ def main() -> None:
         for seed in (int(s) for s in args.seeds.split(",")):
             streams, path = simulated(world_name, seed, camera=camera)
             scans, wheels = streams.horizontal_scans, streams.odometry
-            odometry, config, floor = odometry_for_slam(streams, rover.camera.mount, SlamConfig())
+            odometry, config, floor = odometry_for_slam(
+                wheels, streams.images, streams.camera_info, rover.camera.mount, SlamConfig()
+            )
             if not warmed:  # the process's first run also loads the compiled kernels: not timed
                 run_slam(scans, odometry, rover.horizontal_lidar.mount, config)
                 warmed = True

@@ -123,7 +123,12 @@ def map_rover(
             progress(f"floor odometry {rover_id}", done / max(total, 1))
 
         odometry, slam_config, floor = odometry_for_slam(
-            streams, config.camera.mount, SlamConfig(), progress=floor_progress
+            streams.odometry,
+            streams.images,
+            streams.camera_info,
+            config.camera.mount,
+            SlamConfig(),
+            progress=floor_progress,
         )
     with timer.run("slam"):
 

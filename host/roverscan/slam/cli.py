@@ -36,7 +36,7 @@ from roverscan.slam.evaluation import (
     relation_errors,
     relative_pose_errors,
 )
-from roverscan.slam.floor_odometry import FLOOR_ODOMETRY_SLAM_SETTINGS, floor_scaled_odometry
+from roverscan.slam.floor_odometry import odometry_for_slam
 from roverscan.slam.pipeline import SlamResult, run_slam
 
 bench_app = typer.Typer(help="Benchmarks of the processing against references.", no_args_is_help=True)
@@ -103,17 +103,17 @@ def slam(
     data = _open_input(input, rover, scan_topic)
     config = config_for(data).model_copy(update={"loop_closure": loop_closure})
     prior = data.odometry if odometry else None
-    if prior and floor and data.images and data.camera_mount is not None:
-        rescaled = floor_scaled_odometry(prior, data.images, data.camera_info, data.camera_mount)
-        if rescaled.reason is None:
-            prior = rescaled.odometry
-            config = config.model_copy(update=FLOOR_ODOMETRY_SLAM_SETTINGS)
+    if floor and data.camera_mount is not None:
+        prior, config, rescaled = odometry_for_slam(
+            prior, data.images, data.camera_info, data.camera_mount, config
+        )
+        if rescaled is not None and rescaled.reason is None:
             typer.echo(
                 f"floor odometry: {rescaled.pairs_used} of {rescaled.pairs} pairs of frames, wheels' travel "
                 f"{rescaled.travel_wheels_m:.2f} m -> {rescaled.travel_corrected_m:.2f} m",
                 err=True,
             )
-        else:
+        elif rescaled is not None:
             typer.echo(f"floor odometry not used: {rescaled.reason}", err=True)
     started = time.perf_counter()
     result = run_slam(data.scans, prior, data.lidar_mount, config)

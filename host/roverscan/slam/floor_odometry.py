@@ -34,9 +34,9 @@ from numpy.typing import NDArray
 from roverscan.config.rover import Mount
 from roverscan.errors import RoverscanError
 from roverscan.frames import mount_transform
-from roverscan.session.records import CameraInfo, CompressedImage, Odometry, RoverStreams
+from roverscan.session.records import CameraInfo, CompressedImage, Odometry
 from roverscan.slam.config import SlamConfig
-from roverscan.slam.se2 import compose, relative
+from roverscan.slam.se2 import PoseTrack, compose, relative
 
 FloatArray = NDArray[np.float64]
 
@@ -195,14 +195,6 @@ def _path_length(poses: FloatArray) -> FloatArray:
     return np.concatenate([[0.0], np.cumsum(along)])
 
 
-def _interpolate_poses(stamps: FloatArray, poses: FloatArray, at: FloatArray) -> FloatArray:
-    yaw = np.unwrap(poses[:, 2])
-    return np.stack(
-        [np.interp(at, stamps, poses[:, 0]), np.interp(at, stamps, poses[:, 1]), np.interp(at, stamps, yaw)],
-        axis=-1,
-    )
-
-
 def register_pairs(
     images: Sequence[CompressedImage],
     info: CameraInfo,
@@ -226,7 +218,7 @@ def register_pairs(
     inside = [im for im in images if odometry_stamps[0] <= im.stamp <= odometry_stamps[-1]]
     inside.sort(key=lambda im: im.stamp)
     stamps = np.array([im.stamp for im in inside], dtype=np.float64)
-    wheel = _interpolate_poses(odometry_stamps, odometry_poses, stamps)
+    wheel = PoseTrack(odometry_stamps, odometry_poses).at(stamps)
     pairs = max(len(inside) - 1, 0)
     guesses = [relative(wheel[k], wheel[k + 1]) for k in range(pairs)]
     steps = np.array([float(np.hypot(g[0], g[1])) for g in guesses])
@@ -348,7 +340,8 @@ def floor_scaled_odometry(
     reports = sorted(odometry, key=lambda o: o.stamp)
     stamps = np.array([o.stamp for o in reports], dtype=np.float64)
     poses = np.array([(o.x, o.y, o.yaw) for o in reports], dtype=np.float64)
-    total = float(np.abs(np.diff(_path_length(poses))).sum()) if len(reports) > 1 else 0.0
+    length = _path_length(poses) if len(reports) > 1 else np.zeros(len(reports))
+    total = float(np.abs(np.diff(length)).sum())
 
     def unchanged(reason: str, frames: int = 0, pairs: int = 0) -> FloorOdometry:
         return FloorOdometry(list(odometry), frames, pairs, 0, 1.0, 1.0, total, total, reason)
@@ -379,7 +372,6 @@ def floor_scaled_odometry(
             len(frame_stamps),
             pairs,
         )
-    length = _path_length(poses)
     wheel_at_frames = np.interp(frame_stamps, stamps, length)
     scale_at_frames = smooth_scale(frame_stamps, np.diff(wheel_at_frames), floor_travel, used, p)
     midpoints = 0.5 * (stamps[1:] + stamps[:-1])
@@ -407,7 +399,9 @@ def floor_scaled_odometry(
 
 
 def odometry_for_slam(
-    streams: RoverStreams,
+    odometry: Sequence[Odometry] | None,
+    images: Sequence[CompressedImage],
+    info: CameraInfo | None,
     camera_mount: Mount,
     config: SlamConfig,
     progress: Callable[[int, int], None] | None = None,
@@ -415,12 +409,10 @@ def odometry_for_slam(
     """The odometry and settings a rover's SLAM runs with: the wheels' as recorded, or rescaled on
     the floor views with :data:`FLOOR_ODOMETRY_SLAM_SETTINGS` where the frames allow it; and the
     floor's account (None without odometry or frames)."""
-    odometry = list(streams.odometry) or None
-    if odometry is None or not streams.images:
-        return odometry, config, None
-    floor = floor_scaled_odometry(
-        odometry, streams.images, streams.camera_info, camera_mount, progress=progress
-    )
+    wheels = list(odometry or []) or None
+    if wheels is None or not images:
+        return wheels, config, None
+    floor = floor_scaled_odometry(wheels, images, info, camera_mount, progress=progress)
     if floor.reason is not None:
-        return odometry, config, floor
+        return wheels, config, floor
     return floor.odometry, config.model_copy(update=FLOOR_ODOMETRY_SLAM_SETTINGS), floor
