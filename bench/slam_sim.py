@@ -36,17 +36,19 @@ import argparse
 import pickle
 import tempfile
 import time
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
+from roverscan.config.rover import Mount
 from roverscan.config.team import default_team
 from roverscan.scoring import absolute_trajectory_error, align_se2, true_poses_at
-from roverscan.session.records import RoverStreams, TruePath
+from roverscan.session.records import LaserScan, Odometry, RoverStreams, TruePath
 from roverscan.sim.camera import CameraSettings
 from roverscan.sim.scenario import simulate_survey
 from roverscan.sim.world import World, load_world
-from roverscan.slam import SlamConfig, run_slam
+from roverscan.slam import SlamConfig, SlamResult, run_slam
 from roverscan.slam.deskew import mount_pose_array
 from roverscan.slam.floor_odometry import odometry_for_slam
 from roverscan.slam.pipeline import facing_returns, odometry_track, scan_to_base
@@ -99,6 +101,37 @@ def along_cross_track_rms(stamps: np.ndarray, poses: np.ndarray, path: TruePath)
     along = np.einsum("ij,ij->i", error, heading)
     cross = heading[:, 0] * error[:, 1] - heading[:, 1] * error[:, 0]
     return float(np.sqrt(np.mean(along**2))), float(np.sqrt(np.mean(cross**2)))
+
+
+@dataclass(frozen=True)
+class ScoredRun:
+    """One SLAM run on a simulated survey, scored against its true path."""
+
+    result: SlamResult
+    ate_m: float  # with the back end
+    front_ate_m: float  # the front end alone (loop_closure=False)
+    along_m: float  # the ATE's parts along and across the true heading (the back end's run)
+    cross_m: float
+    cpu_s: float  # CPU time of the run with the back end
+
+
+def scored_run(
+    scans: list[LaserScan], odometry: list[Odometry] | None, mount: Mount, config: SlamConfig, path: TruePath
+) -> ScoredRun:
+    """The SLAM with ``config`` and its front end alone on the same input, both scored."""
+    started = time.process_time()
+    result = run_slam(scans, odometry, mount, config)
+    cpu_s = time.process_time() - started
+    front = run_slam(scans, odometry, mount, config.model_copy(update={"loop_closure": False}))
+    along, cross = along_cross_track_rms(result.stamps, result.poses, path)
+    return ScoredRun(
+        result,
+        absolute_trajectory_error(result.stamps, result.poses, path).ate_rmse_m,
+        absolute_trajectory_error(front.stamps, front.poses, path).ate_rmse_m,
+        along,
+        cross,
+        cpu_s,
+    )
 
 
 def slip_bound(streams: RoverStreams, path: TruePath, config: SlamConfig) -> tuple[float, float, float]:
@@ -178,21 +211,14 @@ def main() -> None:
             if not warmed:  # the process's first run also loads the compiled kernels: not timed
                 run_slam(scans, odometry, rover.horizontal_lidar.mount, config)
                 warmed = True
-            started = time.process_time()
-            result = run_slam(scans, odometry, rover.horizontal_lidar.mount, config)
-            rate = len(scans) / (time.process_time() - started)
-            front_config = config.model_copy(update={"loop_closure": False})
-            front = run_slam(scans, odometry, rover.horizontal_lidar.mount, front_config)
+            run = scored_run(scans, odometry, rover.horizontal_lidar.mount, config, path)
             odo = np.array([(o.x, o.y, o.yaw) for o in wheels])
             odo_stamps = np.array([o.stamp for o in wheels])
-            ate = absolute_trajectory_error(result.stamps, result.poses, path).ate_rmse_m
-            ate_front = absolute_trajectory_error(front.stamps, front.poses, path).ate_rmse_m
             ate_odo = absolute_trajectory_error(odo_stamps, odo, path).ate_rmse_m
-            along, cross = along_cross_track_rms(result.stamps, result.poses, path)
             print(
-                f"{world_name:<22}{seed:>5}{len(scans):>7}{100 * ate:>7.1f}cm{100 * ate_front:>9.1f}cm"
-                f"{100 * ate_odo:>8.1f}cm{len(result.loop_closures):>7}{rate:>9.0f}"
-                f"{100 * along:>6.1f}cm{100 * cross:>6.1f}cm"
+                f"{world_name:<22}{seed:>5}{len(scans):>7}{100 * run.ate_m:>7.1f}cm"
+                f"{100 * run.front_ate_m:>9.1f}cm{100 * ate_odo:>8.1f}cm{len(run.result.loop_closures):>7}"
+                f"{len(scans) / run.cpu_s:>9.0f}{100 * run.along_m:>6.1f}cm{100 * run.cross_m:>6.1f}cm"
             )
             if floor is not None and camera is not None:
                 used = (

@@ -22,9 +22,8 @@ import argparse
 import numpy as np
 
 from roverscan.config.team import default_team
-from roverscan.scoring import absolute_trajectory_error
-from roverscan.slam import SlamConfig, run_slam
-from slam_sim import WORLDS, along_cross_track_rms, simulated
+from roverscan.slam import SlamConfig
+from slam_sim import WORLDS, scored_run, simulated
 
 
 def main() -> None:
@@ -48,16 +47,12 @@ def main() -> None:
         for world_name in args.worlds.split(","):
             for seed in (int(s) for s in args.seeds.split(",")):
                 streams, path = simulated(world_name, seed, speed)
-                scans, odometry = streams.horizontal_scans, streams.odometry
-                result = run_slam(scans, odometry, mount, SlamConfig())
-                front = run_slam(scans, odometry, mount, SlamConfig(loop_closure=False))
-                ate = absolute_trajectory_error(result.stamps, result.poses, path).ate_rmse_m
-                ate_front = absolute_trajectory_error(front.stamps, front.poses, path).ate_rmse_m
-                along, cross = along_cross_track_rms(result.stamps, result.poses, path)
-                summary[speed].append(ate)
+                scans = streams.horizontal_scans
+                run = scored_run(scans, streams.odometry, mount, SlamConfig(), path)
+                summary[speed].append(run.ate_m)
                 print(
-                    f"{speed:>6.2f} {world_name:<22}{seed:>5}{len(scans):>7}{100 * ate:>7.2f}cm"
-                    f"{100 * ate_front:>9.2f}cm{100 * along:>6.2f}cm{100 * cross:>6.2f}cm",
+                    f"{speed:>6.2f} {world_name:<22}{seed:>5}{len(scans):>7}{100 * run.ate_m:>7.2f}cm"
+                    f"{100 * run.front_ate_m:>9.2f}cm{100 * run.along_m:>6.2f}cm{100 * run.cross_m:>6.2f}cm",
                     flush=True,
                 )
     print()
