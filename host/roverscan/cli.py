@@ -69,7 +69,7 @@ CameraOption = Annotated[
     typer.Option(
         "--camera",
         help="Simulated webcam frames as WIDTHxHEIGHT@FPS. 320x240@4 or finer lets the processing "
-        "measure the wheels' slip on the floor (slower to simulate: ~0.1 s per frame).",
+        "measure the wheels' slip on the floor (slower to simulate: ~25 ms per frame).",
     ),
 ]
 DEFAULT_CAMERA = "160x120@2"

@@ -24,6 +24,7 @@ from roverscan.config.rover import RoverConfig
 from roverscan.errors import RoverscanError
 from roverscan.frames import mount_transform, planar_poses_to_world, rot_z
 from roverscan.session.records import CameraInfo, CompressedImage
+from roverscan.sim import shade_kernel
 from roverscan.sim.geometry import (
     CEILING_SURFACE,
     FACE_PILLAR,
@@ -165,6 +166,34 @@ def _grid_texture(x: FloatArray, y: FloatArray, cell: float, line_width: float, 
 
 def shade_hits(geometry: WorldGeometry, hits: Hits, obstacle_colours: NDArray[np.uint8] | None) -> FloatArray:
     """RGB (N, 3) floats in 0–255 of each hit: surface colour × texture × incidence shading."""
+    if not shade_kernel.AVAILABLE:
+        return shade_hits_numpy(geometry, hits, obstacle_colours)
+    rgb = np.empty((hits.range.size, 3))
+    shade_kernel.shade(
+        hits.surface,
+        np.ascontiguousarray(hits.point),
+        hits.cos_incidence,
+        hits.range,
+        geometry.e,
+        geometry.n,
+        geometry.kind,
+        geometry.colour.astype(float),
+        geometry.ledge_colour.astype(float).reshape(-1, 3),
+        np.zeros((0, 3)) if obstacle_colours is None else obstacle_colours.astype(float).reshape(-1, 3),
+        np.asarray(geometry.floor_colour, dtype=float),
+        np.asarray(geometry.ceiling_colour, dtype=float),
+        _NOTHING_RGB,
+        FACE_PILLAR,
+        rgb,
+    )
+    return rgb
+
+
+def shade_hits_numpy(
+    geometry: WorldGeometry, hits: Hits, obstacle_colours: NDArray[np.uint8] | None
+) -> FloatArray:
+    """:func:`shade_hits` as numpy array expressions (without numba, and the compiled shading's
+    reference)."""
     n = hits.range.size
     rgb = np.tile(_NOTHING_RGB, (n, 1))
     point = np.nan_to_num(hits.point)

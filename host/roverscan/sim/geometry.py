@@ -23,18 +23,22 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
+from roverscan.sim import cast_kernel
+from roverscan.sim.cast_kernel import (
+    CEILING_SURFACE,
+    FLOOR_SURFACE,
+    LEDGE_SURFACE_BASE,
+    NO_SURFACE,
+    OBSTACLE_SURFACE_BASE,
+)
 from roverscan.sim.world import World, pillar_corners, wall_slabs
 
 FloatArray = NDArray[np.float64]
 IntArray = NDArray[np.int64]
 
-NO_SURFACE = -1
-FLOOR_SURFACE = -2
-CEILING_SURFACE = -3
-# Moving cylinder m is reported as surface OBSTACLE_SURFACE_BASE - m, ledge k (a sill top or
-# head underside) as LEDGE_SURFACE_BASE - k.
-OBSTACLE_SURFACE_BASE = -100
-LEDGE_SURFACE_BASE = -100_000
+# Surface codes besides face indices (defined with the compiled caster): NO_SURFACE,
+# FLOOR_SURFACE and CEILING_SURFACE; moving cylinder m is OBSTACLE_SURFACE_BASE - m, ledge k (a
+# sill top or head underside) LEDGE_SURFACE_BASE - k.
 
 FACE_WALL = 0
 FACE_END_CAP = 1
@@ -337,6 +341,15 @@ class WorldGeometry:
         """
         origins = np.asarray(origins, dtype=float)
         directions = np.asarray(directions, dtype=float)
+        if cast_kernel.AVAILABLE:
+            return self._cast_compiled(origins, directions, circles, max_range)
+        return self.cast_numpy(origins, directions, circles, max_range)
+
+    def cast_numpy(
+        self, origins: FloatArray, directions: FloatArray, circles: Cylinders | None, max_range: float
+    ) -> Hits:
+        """:meth:`cast` as numpy array expressions over chunks of rays (without numba, and the
+        compiled caster's reference)."""
         count = origins.shape[0]
         rng = np.full(count, np.inf)
         cos_inc = np.zeros(count)
@@ -347,6 +360,62 @@ class WorldGeometry:
             chunk_circles = circles.subset(rows) if circles is not None else None
             r, c, f, s = self._cast_chunk(origins[rows], directions[rows], chunk_circles, max_range)
             rng[rows], cos_inc[rows], refl[rows], surface[rows] = r, c, f, s
+        point = origins + directions * np.where(np.isfinite(rng), rng, np.nan)[:, None]
+        return Hits(rng, cos_inc, refl, surface, point)
+
+    def _cast_compiled(
+        self, origins: FloatArray, directions: FloatArray, circles: Cylinders | None, max_range: float
+    ) -> Hits:
+        """:meth:`cast` with the faces, ledges and planes in one compiled loop (cast_kernel)."""
+        count = origins.shape[0]
+        o = np.ascontiguousarray(origins)
+        d = np.ascontiguousarray(directions)
+        rng = np.empty(count)
+        cos_inc = np.empty(count)
+        refl = np.empty(count)
+        surface = np.empty(count, dtype=np.int64)
+        cast_kernel.cast_static(
+            o,
+            d,
+            _CHUNK_RAYS,
+            float(max_range) if np.isfinite(max_range) else np.inf,
+            self.p0,
+            self.e,
+            self.n,
+            self.length,
+            self.z0,
+            self.z1,
+            self.openings,
+            self.opening_count,
+            self.reflectivity,
+            self.bbox,
+            self.offset,
+            self.e_offset,
+            self.ledge_corner,
+            self.ledge_along,
+            self.ledge_across,
+            self.ledge_length,
+            self.ledge_depth,
+            self.ledge_z,
+            self.ledge_facing,
+            self.ledge_reflectivity,
+            self.ledge_bbox,
+            float(self.floor_z),
+            float(self.ceiling_z),
+            float(self.floor_reflectivity),
+            float(self.ceiling_reflectivity),
+            rng,
+            cos_inc,
+            refl,
+            surface,
+        )
+        if circles is not None and circles.count:
+            t_c, cos_c, m_c = _cast_cylinders(o, d, circles)
+            closer = t_c < rng
+            rng = np.where(closer, t_c, rng)
+            cos_inc = np.where(closer, cos_c, cos_inc)
+            refl = np.where(closer, circles.reflectivity[m_c], refl)
+            surface = np.where(closer, OBSTACLE_SURFACE_BASE - m_c, surface)
         point = origins + directions * np.where(np.isfinite(rng), rng, np.nan)[:, None]
         return Hits(rng, cos_inc, refl, surface, point)
 
