@@ -256,9 +256,56 @@ def _cast_static(
             best_surface[i] = surface_best
 
 
+def _cast_cylinders(
+    o: FloatArray,
+    d: FloatArray,
+    centres: FloatArray,
+    radius: FloatArray,
+    z_min: FloatArray,
+    z_max: FloatArray,
+    reflectivity: FloatArray,
+    best_t: FloatArray,
+    best_cos: FloatArray,
+    best_refl: FloatArray,
+    best_surface: IntArray,
+) -> None:
+    """Where a ray enters a moving cylinder (centre ``centres[i, m]`` for ray i) nearer than its
+    ``best_t``, the cylinder replaces the hit (surface OBSTACLE_SURFACE_BASE − m)."""
+    for i in range(o.shape[0]):
+        dx, dy = d[i, 0], d[i, 1]
+        a = dx * dx + dy * dy
+        if not a > 1e-12:
+            continue
+        t_first = np.inf
+        m_first = -1
+        for m in range(radius.shape[0]):
+            rel_x = o[i, 0] - centres[i, m, 0]
+            rel_y = o[i, 1] - centres[i, m, 1]
+            half_b = rel_x * dx + rel_y * dy
+            c = rel_x * rel_x + rel_y * rel_y - radius[m] * radius[m]
+            disc = half_b * half_b - a * c
+            # Only rays heading towards a cylinder they start outside of and whose line crosses it.
+            if not (disc > 0.0 and half_b < 0.0 and c > 0.0):
+                continue
+            t = (-half_b - math.sqrt(disc)) / a
+            z = o[i, 2] + t * d[i, 2]
+            if z >= z_min[m] and z <= z_max[m] and t < t_first:
+                t_first = t
+                m_first = m
+        if m_first >= 0 and t_first < best_t[i]:
+            hit_x = o[i, 0] - centres[i, m_first, 0] + t_first * dx
+            hit_y = o[i, 1] - centres[i, m_first, 1] + t_first * dy
+            best_t[i] = t_first
+            best_cos[i] = abs(hit_x * dx + hit_y * dy) / radius[m_first]
+            best_refl[i] = reflectivity[m_first]
+            best_surface[i] = OBSTACLE_SURFACE_BASE - m_first
+
+
 if AVAILABLE:
+    _cast_cylinders = compile_kernel(_cast_cylinders)
     _angle = compile_kernel(_angle)
     _fan = compile_kernel(_fan)
     _cast_static = compile_kernel(_cast_static)
 
 cast_static = _cast_static
+cast_cylinders = _cast_cylinders

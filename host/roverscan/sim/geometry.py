@@ -410,12 +410,19 @@ class WorldGeometry:
             surface,
         )
         if circles is not None and circles.count:
-            t_c, cos_c, m_c = _cast_cylinders(o, d, circles)
-            closer = t_c < rng
-            rng = np.where(closer, t_c, rng)
-            cos_inc = np.where(closer, cos_c, cos_inc)
-            refl = np.where(closer, circles.reflectivity[m_c], refl)
-            surface = np.where(closer, OBSTACLE_SURFACE_BASE - m_c, surface)
+            cast_kernel.cast_cylinders(
+                o,
+                d,
+                circles.centres,
+                np.asarray(circles.radius, dtype=float),
+                np.asarray(circles.z_min, dtype=float),
+                np.asarray(circles.z_max, dtype=float),
+                np.asarray(circles.reflectivity, dtype=float),
+                rng,
+                cos_inc,
+                refl,
+                surface,
+            )
         point = origins + directions * np.where(np.isfinite(rng), rng, np.nan)[:, None]
         return Hits(rng, cos_inc, refl, surface, point)
 
