@@ -24,6 +24,10 @@ station on loopback that subscribes to everything *before* the agent starts and 
 
 from __future__ import annotations
 
+import roverscan  # noqa: F401  (before numpy: one BLAS thread, roverscan/__init__.py)
+
+# isort: split
+
 import argparse
 import json
 import socket

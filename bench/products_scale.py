@@ -8,6 +8,10 @@ Usage: ``nice .venv/bin/python bench/products_scale.py --points 5e6``.
 
 from __future__ import annotations
 
+import roverscan  # noqa: F401  (before numpy: one BLAS thread, roverscan/__init__.py)
+
+# isort: split
+
 import argparse
 import resource
 import tempfile

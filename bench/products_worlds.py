@@ -32,6 +32,10 @@ read at the recorded sample times: the SLAM's heading fits it best with no time 
 
 from __future__ import annotations
 
+import roverscan  # noqa: F401  (before numpy: one BLAS thread, roverscan/__init__.py)
+
+# isort: split
+
 import argparse
 import pickle
 import shutil

@@ -11,6 +11,10 @@ process's maximum resident set size (it only grows, so sizes run from small to l
 
 from __future__ import annotations
 
+import roverscan  # noqa: F401  (before numpy: one BLAS thread, roverscan/__init__.py)
+
+# isort: split
+
 import argparse
 import resource
 import time

@@ -9,6 +9,10 @@ UWB ranges at 10 Hz and 640x480 JPEG-sized frames at 10 Hz, for 165 s (≈ 900 +
 
 from __future__ import annotations
 
+import roverscan  # noqa: F401  (before numpy: one BLAS thread, roverscan/__init__.py)
+
+# isort: split
+
 import argparse
 import tempfile
 import time

@@ -12,6 +12,10 @@ The reference is the log's corrected pose, itself an estimate (not surveyed grou
 
 from __future__ import annotations
 
+import roverscan  # noqa: F401  (before numpy: one BLAS thread, roverscan/__init__.py)
+
+# isort: split
+
 import argparse
 import math
 import time

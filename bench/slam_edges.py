@@ -15,6 +15,10 @@ odometry where they allow it, as the processing does.
 
 from __future__ import annotations
 
+import roverscan  # noqa: F401  (before numpy: one BLAS thread, roverscan/__init__.py)
+
+# isort: split
+
 import argparse
 import math
 

@@ -9,6 +9,10 @@ benchmark, so `roverscan bench slam LOG --relations FILE` can be checked against
 
 from __future__ import annotations
 
+import roverscan  # noqa: F401  (before numpy: one BLAS thread, roverscan/__init__.py)
+
+# isort: split
+
 import argparse
 from pathlib import Path
 

@@ -17,6 +17,10 @@ not; it exits 1 if any run differs.
 
 from __future__ import annotations
 
+import roverscan  # noqa: F401  (before numpy: one BLAS thread, roverscan/__init__.py)
+
+# isort: split
+
 import argparse
 import sys
 from pathlib import Path

@@ -33,6 +33,10 @@ frames and runs the SLAM on the wheels alone. The odometry column is the wheels'
 
 from __future__ import annotations
 
+import roverscan  # noqa: F401  (before numpy: one BLAS thread, roverscan/__init__.py)
+
+# isort: split
+
 import argparse
 import pickle
 import tempfile

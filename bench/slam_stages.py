@@ -11,6 +11,10 @@ every wrapped function (the per-scan Python of the front end). The wrappers cost
 
 from __future__ import annotations
 
+import roverscan  # noqa: F401  (before numpy: one BLAS thread, roverscan/__init__.py)
+
+# isort: split
+
 import argparse
 import time
 from collections import Counter, defaultdict

@@ -28,6 +28,10 @@ time, and which targets (≤ 0.02 m and ≤ 0.3° consecutive, ≤ 0.05 m loops)
 
 from __future__ import annotations
 
+import roverscan  # noqa: F401  (before numpy: one BLAS thread, roverscan/__init__.py)
+
+# isort: split
+
 import argparse
 import dataclasses
 import math

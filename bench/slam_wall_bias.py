@@ -24,6 +24,10 @@ map is (positions then in that frame).
 
 from __future__ import annotations
 
+import roverscan  # noqa: F401  (before numpy: one BLAS thread, roverscan/__init__.py)
+
+# isort: split
+
 import argparse
 from collections.abc import Callable
 from pathlib import Path

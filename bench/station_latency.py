@@ -22,6 +22,10 @@ a tiny speed that the PID turns into PWM 0 — what the operator gets) and with 
 
 from __future__ import annotations
 
+import roverscan  # noqa: F401  (before numpy: one BLAS thread, roverscan/__init__.py)
+
+# isort: split
+
 import argparse
 import json
 import os

@@ -10,6 +10,10 @@ before it, and prints the scans per second of CPU time (both rovers together) ag
 
 from __future__ import annotations
 
+import roverscan  # noqa: F401  (before numpy: one BLAS thread, roverscan/__init__.py)
+
+# isort: split
+
 import argparse
 import time
 

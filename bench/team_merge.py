@@ -41,6 +41,10 @@ them: after a change to slam/ or cloud/ delete the .pkl files so every rover is 
 
 from __future__ import annotations
 
+import roverscan  # noqa: F401  (before numpy: one BLAS thread, roverscan/__init__.py)
+
+# isort: split
+
 import argparse
 import json
 import math
