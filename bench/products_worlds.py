@@ -1,7 +1,7 @@
 """Every measured dimension of every built-in world against its truth, one rover per survey.
 
     nice .venv/bin/python bench/products_worlds.py [--worlds corridor,academic-block]
-        [--seeds 7,1] [--cache DIR] [--keep DIR] [--true-poses] [--camera 160x120@2]
+        [--seeds 7,1] [--cache DIR] [--keep DIR] [--true-poses] [--camera 320x240@4]
 
 Each world is simulated with one rover (its first team's first route) for each seed and processed
 by ``process_session``. One table lists every dimension the report scored against the world
@@ -19,10 +19,9 @@ same recordings and the same maps (the 3D cloud is built again from the cached t
 the .pkl files to map again with the current SLAM); ``--keep DIR`` keeps each run's products
 (DIR/WORLD-SEED/report.json and the rest).
 
-The webcam's frames are the simulator's default (320×240 at 4 fps: fine enough for the floor
-odometry, docs/slam.md "Floor odometry", which ``process_session`` then uses); ``--camera
-160x120@2`` gives frames too coarse for it, so the SLAM runs on the wheels. The sessions are cached
-by world and seed only: give each camera a --cache of its own.
+``--camera 320x240@4`` simulates the webcam's frames finely enough for the floor odometry
+(docs/slam.md, "Floor odometry"), which ``process_session`` then uses; rendering them adds 15–35 s
+a session. Give it a --cache of its own.
 
 ``--true-poses`` builds every rover's cloud from its true path (expressed in the SLAM's map frame
 by the inverse of the ATE alignment, so the SLAM's 2D map still lines up) instead of the SLAM
@@ -243,9 +242,8 @@ def main() -> None:
     )
     parser.add_argument(
         "--camera",
-        help="simulate the webcam's frames as WIDTHxHEIGHT@FPS (default: the simulator's, 320x240@4, "
-        "which the floor odometry uses; give each its own --cache, the sessions are cached by world "
-        "and seed only)",
+        help="simulate the webcam's frames as WIDTHxHEIGHT@FPS (320x240@4: frames the floor odometry "
+        "uses; give it its own --cache, the sessions are cached by world and seed only)",
     )
     args = parser.parse_args()
     camera = CameraSettings.parse(args.camera) if args.camera else None

@@ -6,11 +6,10 @@ error and squared Mahalanobis error χ² = eᵀΩe of every loop edge and of eve
 edge (χ² of a consistent 3-dof edge averages 3), and the worst edges with the turn rate at their
 keyframes — so an over-confident edge, or one made from a distorted scan, shows by name.
 
-    .venv/bin/python bench/slam_edges.py new-building 2 [--worst 8] [--camera 160x120@2 | none]
+    .venv/bin/python bench/slam_edges.py new-building 2 [--worst 8] [--camera 320x240@4]
 
-The webcam's frames are simulated as by ``bench/slam_sim.py`` (the simulator's unless
-``--camera``; ``none``: almost none, the SLAM on the wheels) and the SLAM runs on the floor
-odometry where they allow it, as the processing does.
+``--camera`` simulates the webcam's frames too and runs the SLAM on the floor odometry where they
+allow it, as the processing does (``bench/slam_sim.py --camera``).
 """
 
 from __future__ import annotations
@@ -58,13 +57,9 @@ def main() -> None:
     parser.add_argument("world")
     parser.add_argument("seed", type=int)
     parser.add_argument("--worst", type=int, default=6)
-    parser.add_argument(
-        "--camera",
-        default=CameraSettings().text,
-        help="the webcam's simulated frames as WIDTHxHEIGHT@FPS (default %(default)s), or 'none'",
-    )
+    parser.add_argument("--camera", help="simulate the webcam's frames as WIDTHxHEIGHT@FPS (floor odometry)")
     args = parser.parse_args()
-    camera = None if args.camera == "none" else CameraSettings.parse(args.camera)
+    camera = CameraSettings.parse(args.camera) if args.camera else None
     streams, path = simulated(args.world, args.seed, camera=camera)
     rover = default_team(1)[0]
     mount = rover.horizontal_lidar.mount

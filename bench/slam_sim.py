@@ -21,14 +21,14 @@ slip's wander within and between the blind stretches is left (the simulator's sl
 with a 3 s correlation time, sim/motion.py). Positions once lost along the travel are not found
 again: what lies ahead is new map, and no loop closes along the corridors.
 
-The webcam's frames are simulated as ``roverscan simulate`` does (320×240 at 4 fps unless
-``--camera WIDTHxHEIGHT@FPS``) and the SLAM runs as the processing does, on the wheel odometry
+``--camera 320x240@4`` simulates the webcam's frames as well (~25 ms each to render: a survey's
+600–1450 frames in 15–35 s) and runs the SLAM as the processing does, on the wheel odometry
 rescaled by the slip the floor views show (``slam.floor_odometry``) wherever the frames allow it;
-one more line per run says how many pairs of frames were used. ``--camera none`` renders almost no
-frames and runs the SLAM on the wheels alone. The odometry column is the wheels' either way.
+one more line per run says how many pairs of frames were used. The odometry column stays the
+wheels'.
 
     .venv/bin/python bench/slam_sim.py [--worlds corridor,academic-block] [--seeds 1,2,3] [--slip-bound]
-        [--camera 160x120@2 | none]
+        [--camera 320x240@4]
 """
 
 from __future__ import annotations
@@ -80,7 +80,7 @@ def simulated(
     and the webcam's frames when ``camera`` is given; without, almost none are rendered)."""
     CACHE.mkdir(exist_ok=True)
     speed = "" if speed_mps is None else f"-{speed_mps:.3f}mps"
-    frames = "-noframes" if camera is None else f"-camera{camera.text}"
+    frames = "" if camera is None else f"-camera{camera.text}"
     cached = CACHE / f"{world_name}{speed}{frames}-{seed}.pickle"
     if cached.exists():
         streams, path = pickle.loads(cached.read_bytes())
@@ -195,13 +195,11 @@ def main() -> None:
     )
     parser.add_argument(
         "--camera",
-        default=CameraSettings().text,
-        help="the webcam's simulated frames as WIDTHxHEIGHT@FPS (default: the simulator's, %(default)s); "
-        "the SLAM runs on the odometry rescaled on the floor views where they allow it, as the "
-        "processing does; 'none': almost no frames, the SLAM on the wheels",
+        help="simulate the webcam's frames as WIDTHxHEIGHT@FPS (e.g. 320x240@4) and run the SLAM on the "
+        "odometry rescaled on the floor views where they allow it, as the processing does",
     )
     args = parser.parse_args()
-    camera = None if args.camera == "none" else CameraSettings.parse(args.camera)
+    camera = CameraSettings.parse(args.camera) if args.camera else None
     rover = default_team(1)[0]
     print(
         f"{'world':<22}{'seed':>5}{'scans':>7}{'SLAM':>9}{'front end':>11}"

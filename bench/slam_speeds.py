@@ -11,9 +11,10 @@ speed), so what depends on the number of scans rather than on the distance shows
     .venv/bin/python bench/slam_speeds.py [--speeds 0.12,0.18,0.25] [--worlds corridor,new-building]
         [--seeds 1,2,3]
 
-The SLAM runs on the wheels' odometry alone (almost no frames are rendered: ``bench/slam_sim.py
---camera none``). Simulated sessions are cached as ``bench/slam_sim.py``'s (roverscan-slam-sim in
-the temporary directory), keyed by world, speed and seed.
+The SLAM runs on the wheels' odometry alone (almost no frames are rendered, as in
+``bench/slam_sim.py`` without ``--camera``). Simulated sessions are cached as
+``bench/slam_sim.py``'s (roverscan-slam-sim in the temporary directory), keyed by world, speed and
+seed.
 """
 
 from __future__ import annotations

@@ -4,7 +4,7 @@ map against the true walls, the dimensions, and what merging costs.
     .venv/bin/python bench/team_merge.py [--worlds W ...] [--seed 7]
                                          [--rovers 2[,3]]   (new-building also has 3-rover routes)
                                          [--cache DIR] [--products] [--seeds 7,1,8]
-                                         [--camera 160x120@2]   (frames too coarse for the floor odometry)
+                                         [--camera 320x240@4]   (frames for the floor odometry)
 
 The delivered merged products of every team session (all built-in worlds, 2 rovers, and the new
 building with 3), seeds 7, 1 and 8, in one run:
@@ -295,9 +295,8 @@ def main() -> None:
     parser.add_argument("--cache", type=Path, default=None, help="keep and reuse sessions and maps here")
     parser.add_argument(
         "--camera",
-        help="simulate the webcam's frames as WIDTHxHEIGHT@FPS (default: the simulator's, 320x240@4, "
-        "which the floor odometry uses; give each its own --cache, the sessions are cached by world, "
-        "team size and seed only)",
+        help="simulate the webcam's frames as WIDTHxHEIGHT@FPS (320x240@4: frames the floor odometry "
+        "uses; give it its own --cache, the sessions are cached by world, team size and seed only)",
     )
     args = parser.parse_args()
     camera = CameraSettings.parse(args.camera) if args.camera else None

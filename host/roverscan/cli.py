@@ -69,11 +69,10 @@ CameraOption = Annotated[
     typer.Option(
         "--camera",
         help="Simulated webcam frames as WIDTHxHEIGHT@FPS. 320x240@4 or finer lets the processing "
-        "measure the wheels' slip on the floor; 160x120@2 simulates faster and leaves the SLAM on "
-        "the wheels.",
+        "measure the wheels' slip on the floor (slower to simulate: ~25 ms per frame).",
     ),
 ]
-DEFAULT_CAMERA = "320x240@4"
+DEFAULT_CAMERA = "160x120@2"
 
 
 def _world_and_team(world_name: str, rovers: int, team_file: Path | None) -> tuple[World, list[RoverConfig]]:

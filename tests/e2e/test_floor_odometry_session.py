@@ -23,7 +23,7 @@ def _simulate(out: Path, *camera: str) -> Path:
 
 @pytest.fixture(scope="module")
 def fine_session(tmp_path_factory: pytest.TempPathFactory) -> Path:
-    return _simulate(tmp_path_factory.mktemp("floor") / "s")  # the default frames: 320x240 at 4 fps
+    return _simulate(tmp_path_factory.mktemp("floor") / "s", "--camera", "320x240@4")
 
 
 def test_process_uses_the_floor_views(fine_session: Path, tmp_path: Path) -> None:
@@ -49,8 +49,8 @@ def test_slam_command_says_whether_it_used_the_floor(fine_session: Path, tmp_pat
     assert (tmp_path / "a.tum").read_text() != (tmp_path / "b.tum").read_text()
 
 
-def test_coarse_frames_keep_the_wheels(tmp_path: Path) -> None:
-    session = _simulate(tmp_path / "s", "--camera", "160x120@2")
+def test_default_frames_keep_the_wheels(tmp_path: Path) -> None:
+    session = _simulate(tmp_path / "s")
     result = CliRunner().invoke(app, ["slam", str(session), "--out", str(tmp_path / "t.tum")])
     assert result.exit_code == 0, result.output
     assert "floor odometry not used: frames too coarse" in result.output

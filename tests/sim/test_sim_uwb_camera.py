@@ -87,7 +87,7 @@ def test_camera_sees_tags_in_the_right_column_and_colour(observer_yaw: float) ->
     blue = RoverConfig(id="c", tag=TagConfig(colour="blue", rgb=(30, 60, 220)))
     geometry = WorldGeometry.from_world(room(width=6.0, depth=4.0))
     bodies = RoverBodies.of([red, blue], [standing(3.0, 2.5, 1.0), standing(3.5, 1.2, 2.0)])
-    settings = CameraSettings(width_px=160, height_px=120, fps=1.0)
+    settings = CameraSettings(fps=1.0)
     images, info = simulate_camera(
         geometry,
         observer,
