@@ -179,7 +179,7 @@ def test_station_drives_watches_and_records_a_simulated_team(tmp_path: Path) -> 
             ],
             capture_output=True,
             text=True,
-            timeout=120,
+            timeout=300,  # ~13 s alone; over 120 s beside the running simulated team on a loaded machine
         )
         assert processed.returncode == 0, processed.stderr
         report = json.loads((out / "report.json").read_text())
