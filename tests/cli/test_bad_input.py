@@ -220,6 +220,20 @@ def test_rover_install_without_the_laptop_packages(tmp_path: Path) -> None:
     dry_run = run("flash", "drive", "--port", "/dev/ttyUSB0", "--dry-run")
     assert dry_run.returncode == 0, dry_run.stderr
     assert run("--help").returncode == 0
+    # The simulator (the lidar emulator, `roverscan sim`) imports without the SLAM's packages,
+    # casting and shading with numpy.
+    simulator = subprocess.run(
+        [
+            sys.executable,
+            "-c",
+            "import roverscan.sim.camera, roverscan.sim.lidar, roverscan.rover_sim.virtual_camera",
+        ],
+        capture_output=True,
+        text=True,
+        timeout=120,
+        env=env,
+    )
+    assert simulator.returncode == 0, simulator.stderr
     assert_one_line_error(
         run("slam", "log.gz", "--out", str(tmp_path / "t.tum")), "is not installed", "[host]"
     )

@@ -14,13 +14,13 @@ import math
 import numpy as np
 from numpy.typing import NDArray
 
+from roverscan.compiled import AVAILABLE, compile_kernel
 from roverscan.sim.cast_kernel import (
     CEILING_SURFACE,
     FLOOR_SURFACE,
     LEDGE_SURFACE_BASE,
     OBSTACLE_SURFACE_BASE,
 )
-from roverscan.slam.kernels import AVAILABLE, compile_kernel
 
 FloatArray = NDArray[np.float64]
 IntArray = NDArray[np.int64]

@@ -15,28 +15,13 @@ numpy formulation, which gives the same poses to rounding.
 from __future__ import annotations
 
 import math
-from collections.abc import Callable
-from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
 
+from roverscan.compiled import AVAILABLE, compile_kernel
+
 FloatArray = NDArray[np.float64]
-
-try:
-    from numba import njit
-except ImportError:  # pragma: no cover - exercised only where numba is absent
-    AVAILABLE = False
-else:
-    AVAILABLE = True
-
-
-def compile_kernel(function: Callable[..., Any]) -> Any:
-    """``function`` compiled with the options of every SLAM kernel (numba only): cached on disk,
-    without the GIL, and numba's "numpy" error model — a division is compiled without Python's
-    zero-divisor test and its ZeroDivisionError (a branch in every inner loop that divides);
-    wherever a run did not raise before, the numbers are the same bit for bit."""
-    return njit(cache=True, nogil=True, error_model="numpy")(function)
 
 
 def _hessian(

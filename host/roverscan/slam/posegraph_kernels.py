@@ -14,7 +14,7 @@ import math
 import numpy as np
 from numpy.typing import NDArray
 
-from roverscan.slam.kernels import AVAILABLE, compile_kernel
+from roverscan.compiled import AVAILABLE, compile_kernel
 
 FloatArray = NDArray[np.float64]
 IntArray = NDArray[np.int64]
