@@ -249,6 +249,23 @@ class SlamConfig(BaseModel):
     odometry_sigma_translation_min_m: Positive = Field(
         default=0.005, description="Floor of the translation σ of any increment."
     )
+    odometry_blind_sigma_translation_per_m: NonNegative | None = Field(
+        default=None,
+        description="Translation σ per metre of a step after a scan that left the position poorly "
+        "held (its degeneracy below odometry_blind_degeneracy): odometry whose travel is measured "
+        "(the floor views, slam/floor_odometry.py) is trusted more there than where the scans hold "
+        "the position. None: odometry_sigma_translation_per_m everywhere. Used by run_slam; the "
+        "station's online SLAM takes the prior above everywhere.",
+    )
+    odometry_blind_sigma_translation_min_m: Positive | None = Field(
+        default=None,
+        description="Floor of that σ (None: odometry_sigma_translation_min_m).",
+    )
+    odometry_blind_degeneracy: Annotated[float, Field(ge=0.0, le=1.0)] = Field(
+        default=0.1,
+        description="A scan whose degeneracy (smallest / largest eigenvalue of its information on "
+        "the position) is below this leaves the next step to the blind prior above.",
+    )
     odometry_sigma_rotation_min_rad: Positive = Field(
         default=0.005, description="Floor of the heading σ of any increment."
     )

@@ -67,12 +67,16 @@ class FloorOdometryParams:
 
 
 # How the SLAM takes odometry rescaled on the floor: the travel is measured, so the SLAM's own
-# calibration of the wheels' scale is off and the translation prior is tighter (σ 1 % of the
-# step, at least 1 mm, instead of 5 % and 5 mm); the heading's prior is the wheels', unchanged.
+# calibration of the wheels' scale is off, and after a scan that left the position poorly held
+# (degeneracy below 0.1: a corridor's blind stretch) the translation prior is tighter (σ 1 % of
+# the step, at least 1 mm, instead of 5 % and 5 mm). Where the scans hold the position the
+# wheels' prior stays: the floor views' own random walk (~2 mm a pair) would otherwise outweigh
+# the scans there and end a route farther off than the wheels do. The heading's prior is the
+# wheels', unchanged.
 FLOOR_ODOMETRY_SLAM_SETTINGS: dict[str, float | bool] = {
     "odometry_scale_calibration": False,
-    "odometry_sigma_translation_per_m": 0.01,
-    "odometry_sigma_translation_min_m": 0.001,
+    "odometry_blind_sigma_translation_per_m": 0.01,
+    "odometry_blind_sigma_translation_min_m": 0.001,
 }
 
 

@@ -111,15 +111,21 @@ def odometry_track(odometry: Sequence[Odometry] | None) -> PoseTrack | None:
     return PoseTrack(stamps[keep], poses[keep])
 
 
-def odometry_information(increment: FloatArray, config: SlamConfig) -> FloatArray:
+def odometry_information(increment: FloatArray, config: SlamConfig, blind: bool = False) -> FloatArray:
     """Information (3×3) of an odometry increment (dx, dy, dψ): σ grows with distance and turn.
 
     The translation σ is the same along and across the motion, so the translation block does not
-    depend on the frame it is written in.
+    depend on the frame it is written in. ``blind``: the scan before left the position poorly
+    held, and the blind translation σ applies where configured
+    (``odometry_blind_sigma_translation_*``).
     """
     distance = float(np.hypot(increment[0], increment[1]))
     turn = abs(float(increment[2]))
-    sigma_t = max(config.odometry_sigma_translation_per_m * distance, config.odometry_sigma_translation_min_m)
+    per_m, floor = config.odometry_sigma_translation_per_m, config.odometry_sigma_translation_min_m
+    if blind and config.odometry_blind_sigma_translation_per_m is not None:
+        per_m = config.odometry_blind_sigma_translation_per_m
+        floor = config.odometry_blind_sigma_translation_min_m or floor
+    sigma_t = max(per_m * distance, floor)
     sigma_r = max(
         config.odometry_sigma_rotation_per_rad * turn + config.odometry_sigma_rotation_per_m * distance,
         config.odometry_sigma_rotation_min_rad,
@@ -748,7 +754,8 @@ def run_slam(
             increment[:2] *= odometry_scale.prediction_scale
             predicted = compose(poses[k - 1], increment)
             if config.use_odometry_prior:
-                prior_information = odometry_information(increment, config)
+                blind = bool(degeneracy[k - 1] < config.odometry_blind_degeneracy)
+                prior_information = odometry_information(increment, config, blind)
                 if odometry_noise is not None:
                     prior_information = prior_information / odometry_noise.scale2
         else:
