@@ -21,18 +21,17 @@ START = np.array([-1.2, 0.4, 0.0])
 BASE = {"loop_closure": False}
 
 
-def straight_run(segments: np.ndarray, config: SlamConfig, odometry_scale: float) -> np.ndarray:
-    """The SLAM's poses over 7 s of straight driving at 0.25 m/s, the odometry ``odometry_scale``
-    times the true travel, and the true poses at the scans: (2, N, 3)."""
+def straight_run(segments: np.ndarray, config: SlamConfig) -> np.ndarray:
+    """The SLAM's poses over 7 s of straight driving at 0.25 m/s on exact odometry, and the true
+    poses at the scans: (2, N, 3)."""
     truth = moving_pose(START, 0.0, SPEED, 0.0)
     stamps = np.arange(0.0, 7.0, REVOLUTION_S)
     rng = np.random.default_rng(5)
     scans = [synthetic_scan(segments, truth, t, duration=REVOLUTION_S, noise=0.003, rng=rng) for t in stamps]
     odo_times = np.arange(0.0, 7.2, 0.02)
-    travel = odometry_scale * SPEED * odo_times
+    travel = SPEED * odo_times
     odometry = [
-        Odometry(float(t), float(d), 0.0, 0.0, odometry_scale * SPEED, 0.0)
-        for t, d in zip(odo_times, travel, strict=True)
+        Odometry(float(t), float(d), 0.0, 0.0, SPEED, 0.0) for t, d in zip(odo_times, travel, strict=True)
     ]
     result = run_slam(scans, odometry, Mount(), config)
     true = truth(result.stamps)
@@ -58,19 +57,19 @@ def test_the_blind_sigma_applies_only_where_configured() -> None:
     assert blind[2, 2] == odometry_information(increment, wheels)[2, 2]  # the heading is the wheels'
 
 
-def test_blind_steps_are_told_by_the_scans_degeneracy(monkeypatch) -> None:
+def test_blind_steps_are_told_by_the_scans_degeneracy(monkeypatch: pytest.MonkeyPatch) -> None:
     seen: list[bool] = []
 
-    def recording(increment, config, blind=False):  # type: ignore[no-untyped-def]
+    def recording(increment: np.ndarray, config: SlamConfig, blind: bool = False) -> np.ndarray:
         seen.append(blind)
         return odometry_information(increment, config, blind)
 
     monkeypatch.setattr(slam_pipeline, "odometry_information", recording)
     config = SlamConfig().model_copy(update={**FLOOR_ODOMETRY_SLAM_SETTINGS, **BASE})
-    straight_run(room_segments(), config, 1.0)
+    straight_run(room_segments(), config)
     room = seen[1:]  # the first step follows the first scan, which is not matched
     seen.clear()
-    straight_run(corridor_segments(), config, 1.0)
+    straight_run(corridor_segments(), config)
     corridor = seen[1:]
     assert sum(room) <= 0.1 * len(room)
     assert sum(corridor) >= 0.9 * len(corridor)
@@ -81,7 +80,7 @@ def test_in_a_featureless_corridor_the_measured_travel_holds_the_rover() -> None
     blind_only = SlamConfig().model_copy(update={**FLOOR_ODOMETRY_SLAM_SETTINGS, **BASE})
     errors = {}
     for name, config in (("wheels", wheels), ("blind", blind_only)):
-        poses, true = straight_run(corridor_segments(), config, 1.0)  # the travel measured exactly
+        poses, true = straight_run(corridor_segments(), config)  # the travel measured exactly
         errors[name] = float(np.abs(poses[:, 0] - true[:, 0]).max())
     # Under the wheels' prior the matcher wanders along the axis (~2 cm in 1.75 m); the blind
     # prior holds the measured travel.
