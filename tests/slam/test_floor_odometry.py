@@ -21,8 +21,10 @@ from roverscan.slam.floor_odometry import (
     FloorOdometryParams,
     FloorView,
     _path_length,
+    _thinned,
     floor_scaled_odometry,
 )
+from roverscan.slam.se2 import PoseTrack
 
 ROVER = default_team(1)[0]
 T0, T1 = 20.0, 42.0  # a straight stretch of the featureless corridor's route (~5.5 m)
@@ -129,3 +131,20 @@ def test_the_view_follows_the_lens_distortion() -> None:
     distorted = np.stack([bent.map_u[both], bent.map_v[both]], axis=-1).reshape(-1, 1, 2).astype(np.float64)
     undone = cv2.undistortPoints(distorted, k, np.array(lens.d), P=k).reshape(-1, 2)
     np.testing.assert_allclose(undone, np.stack([plain.map_u[both], plain.map_v[both]], axis=-1), atol=0.05)
+
+
+def test_fast_frames_are_thinned_to_pairs_about_five_centimetres_apart() -> None:
+    # 10 fps at 0.25 m/s, then standing still for 2 s, then 4 fps: every second frame while
+    # driving at 10 fps (5 cm apart), one at least 0.2 s after the last standing, every frame at
+    # 4 fps.
+    times = np.arange(0.0, 12.0, 0.01)
+    x = np.where(times < 4.0, 0.25 * times, np.where(times < 6.0, 1.0, 1.0 + 0.25 * (times - 6.0)))
+    wheels = PoseTrack(times, np.stack([x, np.zeros_like(x), np.zeros_like(x)], axis=-1))
+    stamps = np.concatenate([np.arange(0.0, 6.0, 0.1), np.arange(6.0, 11.9, 0.25)])
+    frames = [CompressedImage(stamp=float(t), data=b"") for t in stamps]
+    kept = np.array([f.stamp for f in _thinned(frames, wheels, FloorOdometryParams())])
+    driving = kept[kept < 4.0]
+    assert np.allclose(np.diff(driving), 0.2)
+    standing = np.diff(kept[(kept > 4.0) & (kept < 6.0)])
+    assert np.all((standing > 0.19) & (standing < 0.31))
+    np.testing.assert_array_equal(kept[kept > 6.1], stamps[stamps > 6.1])

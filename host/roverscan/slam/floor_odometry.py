@@ -53,6 +53,12 @@ class FloorOdometryParams:
     min_visible: float = 0.3  # refuse a camera that sees less of the grid than this share
     max_step_m: float = 0.09  # pairs farther apart (by the wheels) are not registered
     max_gap_s: float = 0.5
+    # A frame is registered to the last one taken once the wheels moved this far since it, or this
+    # long passed: a pair's error is ~2 mm whatever its length, and pairs ~2.5 cm apart (10 fps at
+    # 0.25 m/s) also came out biased (+0.12 mm a pair, +0.5 % of the travel), so faster frames
+    # are thinned to ~5 cm pairs; at 4 fps every frame is taken.
+    min_pair_step_m: float = 0.045
+    min_pair_gap_s: float = 0.2
     min_moving_step_m: float = 0.005  # a pair counts as moving when the wheels went this far
     min_used_share: float = 0.5  # of the moving pairs, else the wheels are kept
     min_correlation: float = 0.6
@@ -85,7 +91,7 @@ class FloorOdometry:
     """The rescaled odometry and what the floor views gave."""
 
     odometry: list[Odometry]
-    frames: int
+    frames: int  # the frames registered (fewer than recorded where they come < 4.5 cm and 0.2 s apart)
     pairs: int
     pairs_used: int
     scale_min: float
@@ -199,6 +205,26 @@ def _path_length(poses: FloatArray) -> FloatArray:
     return np.concatenate([[0.0], np.cumsum(along)])
 
 
+def _thinned(
+    frames: list[CompressedImage], wheels: PoseTrack, params: FloorOdometryParams
+) -> list[CompressedImage]:
+    """The frames (in time order) to register: each one once the wheels moved ``min_pair_step_m``
+    since the last one taken or ``min_pair_gap_s`` passed."""
+    if len(frames) < 3:
+        return frames
+    poses = wheels.at(np.array([f.stamp for f in frames], dtype=np.float64))
+    kept = [0]
+    for k in range(1, len(frames)):
+        last = kept[-1]
+        step = relative(poses[last], poses[k])
+        if (
+            math.hypot(float(step[0]), float(step[1])) >= params.min_pair_step_m
+            or frames[k].stamp - frames[last].stamp >= params.min_pair_gap_s
+        ):
+            kept.append(k)
+    return [frames[k] for k in kept]
+
+
 def register_pairs(
     images: Sequence[CompressedImage],
     info: CameraInfo,
@@ -221,6 +247,7 @@ def register_pairs(
         )
     inside = [im for im in images if odometry_stamps[0] <= im.stamp <= odometry_stamps[-1]]
     inside.sort(key=lambda im: im.stamp)
+    inside = _thinned(inside, PoseTrack(odometry_stamps, odometry_poses), params)
     stamps = np.array([im.stamp for im in inside], dtype=np.float64)
     wheel = PoseTrack(odometry_stamps, odometry_poses).at(stamps)
     pairs = max(len(inside) - 1, 0)
