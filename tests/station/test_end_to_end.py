@@ -145,16 +145,18 @@ def test_station_drives_watches_and_records_a_simulated_team(tmp_path: Path) -> 
                 assert f"/{rover_id}/{name}" in topics
             assert f"/{rover_id}/virtual_scan/minimum" in topics
 
-        # The session holds both rovers; each drove, one after the other. (The distance is at most
+        # The session holds both rovers; each drove, one after the other. (The distance is about
         # 0.2 m/s × the drive's wall time, which a starved test process stretches past DRIVE_S; on a
-        # loaded machine the simulated firmware runs behind real time and the rover covers less, so
-        # the lower bound only says that it drove.)
+        # loaded machine the simulated firmware runs behind real time, so the rover covers less, or
+        # more when its lag grew during the drive and the stop reached it late — r1 once drove
+        # 1.72 m in a 7.0 s drive — so the lower bound only says that it drove and the upper one
+        # allows half as much again.)
         reader = SessionReader(session_dir)
         assert sorted(reader.rover_ids) == ["r1", "r2"]  # in the order their first samples arrived
         for rover_id, drove_s in (("r1", drove_r1), ("r2", drove_r2)):
             odometry = reader.streams(rover_id).odometry
             moved = math.hypot(odometry[-1].x - odometry[0].x, odometry[-1].y - odometry[0].y)
-            assert 0.1 < moved < 1.2 * 0.2 * drove_s, (rover_id, moved, drove_s)
+            assert 0.1 < moved < 1.5 * 0.2 * drove_s, (rover_id, moved, drove_s)
         # r1 moved during its own drive only and then stood while r2 drove. Judged on r1's own stamps:
         # the simulated firmware runs behind real time (seconds behind on a loaded machine), so its
         # stamps cannot be compared with the test's clock.
