@@ -141,8 +141,7 @@ def test_fast_frames_are_thinned_to_pairs_about_five_centimetres_apart() -> None
     x = np.where(times < 4.0, 0.25 * times, np.where(times < 6.0, 1.0, 1.0 + 0.25 * (times - 6.0)))
     wheels = PoseTrack(times, np.stack([x, np.zeros_like(x), np.zeros_like(x)], axis=-1))
     stamps = np.concatenate([np.arange(0.0, 6.0, 0.1), np.arange(6.0, 11.9, 0.25)])
-    frames = [CompressedImage(stamp=float(t), data=b"") for t in stamps]
-    kept = np.array([f.stamp for f in _thinned(frames, wheels, FloorOdometryParams())])
+    kept = stamps[_thinned(stamps, wheels.at(stamps), FloorOdometryParams())]
     driving = kept[kept < 4.0]
     assert np.allclose(np.diff(driving), 0.2)
     standing = np.diff(kept[(kept > 4.0) & (kept < 6.0)])

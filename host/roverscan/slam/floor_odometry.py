@@ -205,24 +205,22 @@ def _path_length(poses: FloatArray) -> FloatArray:
     return np.concatenate([[0.0], np.cumsum(along)])
 
 
-def _thinned(
-    frames: list[CompressedImage], wheels: PoseTrack, params: FloorOdometryParams
-) -> list[CompressedImage]:
-    """The frames (in time order) to register: each one once the wheels moved ``min_pair_step_m``
-    since the last one taken or ``min_pair_gap_s`` passed."""
-    if len(frames) < 3:
-        return frames
-    poses = wheels.at(np.array([f.stamp for f in frames], dtype=np.float64))
+def _thinned(stamps: FloatArray, wheels: FloatArray, params: FloorOdometryParams) -> NDArray[np.intp]:
+    """Which of the frames (their stamps in time order and the wheels' poses there) to register:
+    each one once the wheels moved ``min_pair_step_m`` since the last one taken or
+    ``min_pair_gap_s`` passed."""
+    if len(stamps) < 3:
+        return np.arange(len(stamps))
     kept = [0]
-    for k in range(1, len(frames)):
+    for k in range(1, len(stamps)):
         last = kept[-1]
-        step = relative(poses[last], poses[k])
+        step = relative(wheels[last], wheels[k])
         if (
             math.hypot(float(step[0]), float(step[1])) >= params.min_pair_step_m
-            or frames[k].stamp - frames[last].stamp >= params.min_pair_gap_s
+            or stamps[k] - stamps[last] >= params.min_pair_gap_s
         ):
             kept.append(k)
-    return [frames[k] for k in kept]
+    return np.array(kept, dtype=np.intp)
 
 
 def register_pairs(
@@ -247,9 +245,11 @@ def register_pairs(
         )
     inside = [im for im in images if odometry_stamps[0] <= im.stamp <= odometry_stamps[-1]]
     inside.sort(key=lambda im: im.stamp)
-    inside = _thinned(inside, PoseTrack(odometry_stamps, odometry_poses), params)
     stamps = np.array([im.stamp for im in inside], dtype=np.float64)
     wheel = PoseTrack(odometry_stamps, odometry_poses).at(stamps)
+    kept = _thinned(stamps, wheel, params)
+    inside = [inside[k] for k in kept]
+    stamps, wheel = stamps[kept], wheel[kept]
     pairs = max(len(inside) - 1, 0)
     guesses = [relative(wheel[k], wheel[k + 1]) for k in range(pairs)]
     steps = np.array([float(np.hypot(g[0], g[1])) for g in guesses])
