@@ -159,10 +159,14 @@ def test_station_drives_watches_and_records_a_simulated_team(tmp_path: Path) -> 
             assert 0.1 < moved < 1.5 * 0.2 * drove_s, (rover_id, moved, drove_s)
         # r1 moved during its own drive only and then stood while r2 drove. Judged on r1's own stamps:
         # the simulated firmware runs behind real time (seconds behind on a loaded machine), so its
-        # stamps cannot be compared with the test's clock.
+        # stamps cannot be compared with the test's clock. Its paced clock also runs fast while it
+        # catches up a lag, so its drive can last longer on its own clock than on the test's (once
+        # 8.6 s for a 7.05 s drive). Had r1 not stopped, it would have moved through r2's drive too:
+        # the bound lies halfway into that, and r1's standing is checked on the samples after.
         r1_odometry = reader.streams("r1").odometry
         moving = [o.stamp for o in r1_odometry if abs(o.v) > 0]
-        assert moving and moving[-1] - moving[0] < drove_r1 + 1.5, (moving[0], moving[-1], drove_r1)
+        bound_s = drove_r1 + 0.5 * drove_r2
+        assert moving and moving[-1] - moving[0] < bound_s, (moving[0], moving[-1], drove_r1, drove_r2)
         r1_after = [o for o in r1_odometry if o.stamp > moving[-1]]
         assert len(r1_after) > 10 and r1_after[-1].stamp - r1_after[0].stamp > 0.5 * DRIVE_S
         assert math.hypot(r1_after[-1].x - r1_after[0].x, r1_after[-1].y - r1_after[0].y) < 0.02
