@@ -33,10 +33,11 @@ openings 2 cm), with the delivered wall points split by the rover whose moved cl
 nearest; a summary over every session follows. Several ``--seeds`` run in turn.
 
 ``--cache DIR`` keeps each simulated session (DIR/WORLD-rROVERS-sSEED/session) and each rover's SLAM
-result and cloud (map-ROVER.pkl, with the mapping's CPU and wall time in mapping.json) and reuses
-them, so a change of the team code is measured on the same maps; the merge share is then against
-the mapping's CPU of the run that made the cache. The cached maps are those of the code that made
-them: after a change to slam/ or cloud/ delete the .pkl files so every rover is mapped again.
+result, cloud and floor odometry account (map-ROVER.pkl, with the mapping's CPU and wall time in
+mapping.json) and reuses them, so a change of the team code is measured on the same maps; the
+merge share is then against the mapping's CPU of the run that made the cache. The cached maps are
+those of the code that made them: after a change to slam/ or cloud/ delete the .pkl files so every
+rover is mapped again.
 """
 
 from __future__ import annotations
@@ -55,6 +56,7 @@ from pathlib import Path
 
 import numpy as np
 
+from roverscan.config.rover import RoverConfig
 from roverscan.config.team import default_team
 from roverscan.process import (
     RoverMap,
@@ -69,8 +71,11 @@ from roverscan.process import (
 from roverscan.progress import silent
 from roverscan.scoring import DIMENSION_TARGETS, dimension_kind, survey_to_world, wall_cloud_error
 from roverscan.session.reader import SessionReader
+from roverscan.session.records import RoverStreams
 from roverscan.sim.camera import CameraSettings
 from roverscan.sim.world import World, load_world, wall_slabs
+from roverscan.slam import SlamConfig
+from roverscan.slam.floor_odometry import FloorOdometry, odometry_for_slam
 from roverscan.slam.se2 import compose
 from roverscan.team.scoring import score_merge
 
@@ -247,30 +252,43 @@ def print_products_summary(figures: list[tuple[str, str, float, bool]]) -> None:
         )
 
 
+def floor_account(config: RoverConfig, streams: RoverStreams, team: bool) -> FloorOdometry | None:
+    """The floor odometry's account of a rover's session, as ``map_rover`` makes it."""
+    frames, info, mount = streams.images, streams.camera_info, config.camera.mount
+    return odometry_for_slam(streams.odometry, frames, info, mount, SlamConfig(), team=team)[2]
+
+
 def mapped_rovers(reader: SessionReader, run_dir: Path, cached: bool) -> tuple[list[RoverMap], float, float]:
     """Each rover's SLAM and cloud (read from run_dir's map-ROVER.pkl when cached and there), and
     the mapping's wall and CPU time (SLAM + clouds) of the run that made them."""
     timing = run_dir / "mapping.json"
     paths = {r: run_dir / f"map-{r}.pkl" for r in reader.rover_ids}
+    team = len(reader.rover_ids) > 1  # as roverscan process decides
     if cached and timing.exists() and all(p.exists() for p in paths.values()):
         maps = []
         for r in reader.rover_ids:
             with paths[r].open("rb") as fh:
-                slam, cloud = pickle.load(fh)
-            maps.append(RoverMap(r, reader.rover_config(r), reader.streams(r), slam, cloud))
+                cached_map = pickle.load(fh)
+            config, streams = reader.rover_config(r), reader.streams(r)
+            slam, cloud = cached_map[:2]
+            # The floor odometry's account (the joint graph asks whether the travel was measured);
+            # a cache written before it was kept has it recomputed from the session.
+            floor = cached_map[2] if len(cached_map) > 2 else floor_account(config, streams, team)
+            maps.append(RoverMap(r, config, streams, slam, cloud, floor))
         times = json.loads(timing.read_text())
         return maps, float(times["wall_s"]), float(times["cpu_s"])
     timer = StageTimer()
     c0 = time.process_time()
     maps = [
-        map_rover(r, reader.rover_config(r), reader.streams(r), timer, 0.02, silent) for r in reader.rover_ids
+        map_rover(r, reader.rover_config(r), reader.streams(r), timer, 0.02, silent, team)
+        for r in reader.rover_ids
     ]
     cpu_s = time.process_time() - c0
     wall_s = timer.timings["slam"] + timer.timings["cloud"]
     if cached:
         for m in maps:
             with paths[m.rover_id].open("wb") as fh:
-                pickle.dump((m.slam, m.cloud), fh)
+                pickle.dump((m.slam, m.cloud, m.floor), fh)
         timing.write_text(json.dumps({"wall_s": wall_s, "cpu_s": cpu_s}))
     return maps, wall_s, cpu_s
 

@@ -108,11 +108,13 @@ def map_rover(
     timer: StageTimer,
     voxel_m: float,
     progress: ProgressCallback,
+    team: bool = False,
 ) -> RoverMap:
     """SLAM on the horizontal scans, then the rover's 3D cloud from both lidars (eq. 2–4).
 
     Where the webcam's frames show the floor well enough, the wheel odometry the SLAM is given is
-    first rescaled by the slip they show (``roverscan.slam.floor_odometry``)."""
+    first rescaled by the slip they show (``roverscan.slam.floor_odometry``), unless the rover is
+    one of a ``team`` whose maps are merged: the merge is built on the wheels' odometry."""
     from roverscan.cloud.build import build_cloud
     from roverscan.slam import SlamConfig, run_slam
     from roverscan.slam.floor_odometry import odometry_for_slam
@@ -129,6 +131,7 @@ def map_rover(
             config.camera.mount,
             SlamConfig(),
             progress=floor_progress,
+            team=team,
         )
     with timer.run("slam"):
 
@@ -387,6 +390,7 @@ def process_session(
     warnings: list[str] = list(reader.warnings)
 
     rover_maps: list[RoverMap] = []
+    team = len(reader.rover_ids) > 1
     for rover_id in reader.rover_ids:
         with timer.run("read"):
             config = reader.rover_config(rover_id)
@@ -394,7 +398,7 @@ def process_session(
         if not streams.horizontal_scans:
             warnings.append(f"{rover_id}: no horizontal scans; rover skipped")
             continue
-        rover_maps.append(map_rover(rover_id, config, streams, timer, voxel_m, progress))
+        rover_maps.append(map_rover(rover_id, config, streams, timer, voxel_m, progress, team))
 
     report: dict[str, Any] = {
         "roverscan_version": __version__,

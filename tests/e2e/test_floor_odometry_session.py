@@ -9,13 +9,15 @@ from typer.testing import CliRunner
 
 from roverscan.cli import app
 from roverscan.process import process_session
+from roverscan.slam.floor_odometry import TEAM_REASON
 
 FIXTURES = Path(__file__).resolve().parents[1] / "fixtures"
 
 
-def _simulate(out: Path, *camera: str) -> Path:
+def _simulate(out: Path, *camera: str, rovers: int = 1) -> Path:
     world = str(FIXTURES / "short-corridor.toml")
-    args = ["simulate", "--world", world, "--rovers", "1", "--seed", "3", "--out", str(out), "--quiet"]
+    args = ["simulate", "--world", world, "--rovers", str(rovers), "--seed", "3", "--out", str(out)]
+    args.append("--quiet")
     result = CliRunner().invoke(app, [*args, *camera])
     assert result.exit_code == 0, result.output
     return out
@@ -54,3 +56,16 @@ def test_default_frames_keep_the_wheels(tmp_path: Path) -> None:
     result = CliRunner().invoke(app, ["slam", str(session), "--out", str(tmp_path / "t.tum")])
     assert result.exit_code == 0, result.output
     assert "floor odometry not used: frames too coarse" in result.output
+
+
+def test_a_team_keeps_the_wheels(tmp_path: Path) -> None:
+    # The merge relates and corrects the rovers on their wheels' odometry: with frames fine enough
+    # for the floor, a team's rovers are still mapped on the wheels, and the report says why.
+    session = _simulate(tmp_path / "s", "--camera", "320x240@4", rovers=2)
+    report = process_session(session, tmp_path / "out")
+    assert sorted(r["id"] for r in report["rovers"]) == ["r1", "r2"]
+    for rover in report["rovers"]:
+        floor = rover["floor_odometry"]
+        assert floor["reason"] == TEAM_REASON, floor
+        assert floor["frames"] == 0 and floor["pairs_used"] == 0  # the frames were not registered
+        assert floor["travel_corrected_m"] == floor["travel_wheels_m"] > 3.0

@@ -352,6 +352,14 @@ def smooth_scale(
     return np.asarray(solution[n : 2 * n], dtype=np.float64)
 
 
+def _unchanged(odometry: Sequence[Odometry], reason: str, frames: int = 0, pairs: int = 0) -> FloorOdometry:
+    """The account of odometry left as the wheels gave it, and why."""
+    reports = sorted(odometry, key=lambda o: o.stamp)
+    poses = np.array([(o.x, o.y, o.yaw) for o in reports], dtype=np.float64)
+    total = float(np.abs(np.diff(_path_length(poses))).sum()) if len(reports) > 1 else 0.0
+    return FloorOdometry(list(odometry), frames, pairs, 0, 1.0, 1.0, total, total, reason)
+
+
 def floor_scaled_odometry(
     odometry: Sequence[Odometry],
     images: Sequence[CompressedImage],
@@ -372,10 +380,9 @@ def floor_scaled_odometry(
     stamps = np.array([o.stamp for o in reports], dtype=np.float64)
     poses = np.array([(o.x, o.y, o.yaw) for o in reports], dtype=np.float64)
     length = _path_length(poses) if len(reports) > 1 else np.zeros(len(reports))
-    total = float(np.abs(np.diff(length)).sum())
 
     def unchanged(reason: str, frames: int = 0, pairs: int = 0) -> FloorOdometry:
-        return FloorOdometry(list(odometry), frames, pairs, 0, 1.0, 1.0, total, total, reason)
+        return _unchanged(odometry, reason, frames, pairs)
 
     if len(reports) < 2:
         return unchanged("fewer than two odometry reports")
@@ -424,9 +431,16 @@ def floor_scaled_odometry(
         int(used.sum()),
         float(scale_at_frames.min()),
         float(scale_at_frames.max()),
-        total,
+        float(np.abs(np.diff(length)).sum()),
         corrected,
     )
+
+
+# Why a rover of a team is mapped on its wheels (``odometry_for_slam(..., team=True)``).
+TEAM_REASON = (
+    "not used in a team survey: the merge relates and corrects the rovers on the wheels' odometry "
+    "(on floor-scaled odometry the meetings and merged walls measured worse, docs/team.md)"
+)
 
 
 def odometry_for_slam(
@@ -436,13 +450,18 @@ def odometry_for_slam(
     camera_mount: Mount,
     config: SlamConfig,
     progress: Callable[[int, int], None] | None = None,
+    team: bool = False,
 ) -> tuple[list[Odometry] | None, SlamConfig, FloorOdometry | None]:
     """The odometry and settings a rover's SLAM runs with: the wheels' as recorded, or rescaled on
     the floor views with :data:`FLOOR_ODOMETRY_SLAM_SETTINGS` where the frames allow it; and the
-    floor's account (None without odometry or frames)."""
+    floor's account (None without odometry or frames). ``team``: the rover is one of a team whose
+    maps are merged, and keeps its wheels' odometry (:data:`TEAM_REASON`; the frames are not
+    registered)."""
     wheels = list(odometry or []) or None
     if wheels is None or not images:
         return wheels, config, None
+    if team:
+        return wheels, config, _unchanged(wheels, TEAM_REASON)
     floor = floor_scaled_odometry(wheels, images, info, camera_mount, progress=progress)
     if floor.reason is not None:
         return wheels, config, floor
