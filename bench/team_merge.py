@@ -263,7 +263,7 @@ def mapped_rovers(reader: SessionReader, run_dir: Path, cached: bool) -> tuple[l
     the mapping's wall and CPU time (SLAM + clouds) of the run that made them."""
     timing = run_dir / "mapping.json"
     paths = {r: run_dir / f"map-{r}.pkl" for r in reader.rover_ids}
-    team = len(reader.rover_ids) > 1  # as roverscan process decides
+    team = len(reader.rover_ids) > 1  # as process_session decides (every rover here has scans)
     if cached and timing.exists() and all(p.exists() for p in paths.values()):
         maps = []
         for r in reader.rover_ids:
@@ -271,8 +271,8 @@ def mapped_rovers(reader: SessionReader, run_dir: Path, cached: bool) -> tuple[l
                 cached_map = pickle.load(fh)
             config, streams = reader.rover_config(r), reader.streams(r)
             slam, cloud = cached_map[:2]
-            # The floor odometry's account (the joint graph asks whether the travel was measured);
-            # a cache written before it was kept has it recomputed from the session.
+            # The floor odometry's account (the report's floor_odometry entry); a cache written
+            # before it was kept has it recomputed from the session.
             floor = cached_map[2] if len(cached_map) > 2 else floor_account(config, streams, team)
             maps.append(RoverMap(r, config, streams, slam, cloud, floor))
         times = json.loads(timing.read_text())

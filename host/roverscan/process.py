@@ -389,8 +389,7 @@ def process_session(
     prepare_output_dir(out_dir, session_dir, force=force)
     warnings: list[str] = list(reader.warnings)
 
-    rover_maps: list[RoverMap] = []
-    team = len(reader.rover_ids) > 1
+    recorded: list[tuple[str, RoverConfig, RoverStreams]] = []
     for rover_id in reader.rover_ids:
         with timer.run("read"):
             config = reader.rover_config(rover_id)
@@ -398,7 +397,9 @@ def process_session(
         if not streams.horizontal_scans:
             warnings.append(f"{rover_id}: no horizontal scans; rover skipped")
             continue
-        rover_maps.append(map_rover(rover_id, config, streams, timer, voxel_m, progress, team))
+        recorded.append((rover_id, config, streams))
+    team = len(recorded) > 1  # the rovers' maps are merged
+    rover_maps = [map_rover(*rover, timer, voxel_m, progress, team) for rover in recorded]
 
     report: dict[str, Any] = {
         "roverscan_version": __version__,
