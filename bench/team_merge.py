@@ -56,7 +56,6 @@ from pathlib import Path
 
 import numpy as np
 
-from roverscan.config.rover import RoverConfig
 from roverscan.config.team import default_team
 from roverscan.process import (
     RoverMap,
@@ -71,11 +70,8 @@ from roverscan.process import (
 from roverscan.progress import silent
 from roverscan.scoring import DIMENSION_TARGETS, dimension_kind, survey_to_world, wall_cloud_error
 from roverscan.session.reader import SessionReader
-from roverscan.session.records import RoverStreams
 from roverscan.sim.camera import CameraSettings
 from roverscan.sim.world import World, load_world, wall_slabs
-from roverscan.slam import SlamConfig
-from roverscan.slam.floor_odometry import FloorOdometry, odometry_for_slam
 from roverscan.slam.se2 import compose
 from roverscan.team.scoring import score_merge
 
@@ -252,31 +248,24 @@ def print_products_summary(figures: list[tuple[str, str, float, bool]]) -> None:
         )
 
 
-def floor_account(config: RoverConfig, streams: RoverStreams, team: bool) -> FloorOdometry | None:
-    """The floor odometry's account of a rover's session, as ``map_rover`` makes it."""
-    frames, info, mount = streams.images, streams.camera_info, config.camera.mount
-    return odometry_for_slam(streams.odometry, frames, info, mount, SlamConfig(), team=team)[2]
-
-
 def mapped_rovers(reader: SessionReader, run_dir: Path, cached: bool) -> tuple[list[RoverMap], float, float]:
-    """Each rover's SLAM and cloud (read from run_dir's map-ROVER.pkl when cached and there), and
-    the mapping's wall and CPU time (SLAM + clouds) of the run that made them."""
+    """Each rover's SLAM, cloud and floor odometry account (read from run_dir's map-ROVER.pkl when
+    cached and there), and the mapping's wall and CPU time (SLAM + clouds) of the run that made them."""
     timing = run_dir / "mapping.json"
     paths = {r: run_dir / f"map-{r}.pkl" for r in reader.rover_ids}
     team = len(reader.rover_ids) > 1  # as process_session decides (every rover here has scans)
     if cached and timing.exists() and all(p.exists() for p in paths.values()):
-        maps = []
+        loaded = {}
         for r in reader.rover_ids:
             with paths[r].open("rb") as fh:
-                cached_map = pickle.load(fh)
-            config, streams = reader.rover_config(r), reader.streams(r)
-            slam, cloud = cached_map[:2]
-            # The floor odometry's account (the report's floor_odometry entry); a cache written
-            # before it was kept has it recomputed from the session.
-            floor = cached_map[2] if len(cached_map) > 2 else floor_account(config, streams, team)
-            maps.append(RoverMap(r, config, streams, slam, cloud, floor))
-        times = json.loads(timing.read_text())
-        return maps, float(times["wall_s"]), float(times["cpu_s"])
+                loaded[r] = pickle.load(fh)  # (slam, cloud, floor odometry account)
+        # A cache written before the floor account was kept (slam, cloud) is mapped again.
+        if all(len(entry) == 3 for entry in loaded.values()):
+            maps = [
+                RoverMap(r, reader.rover_config(r), reader.streams(r), *loaded[r]) for r in reader.rover_ids
+            ]
+            times = json.loads(timing.read_text())
+            return maps, float(times["wall_s"]), float(times["cpu_s"])
     timer = StageTimer()
     c0 = time.process_time()
     maps = [

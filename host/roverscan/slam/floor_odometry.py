@@ -352,11 +352,20 @@ def smooth_scale(
     return np.asarray(solution[n : 2 * n], dtype=np.float64)
 
 
-def _unchanged(odometry: Sequence[Odometry], reason: str, frames: int = 0, pairs: int = 0) -> FloorOdometry:
-    """The account of odometry left as the wheels gave it, and why."""
+def _reports(odometry: Sequence[Odometry]) -> tuple[list[Odometry], FloatArray, FloatArray, FloatArray]:
+    """The odometry in time order: the reports, their stamps, poses and cumulative travel."""
     reports = sorted(odometry, key=lambda o: o.stamp)
+    stamps = np.array([o.stamp for o in reports], dtype=np.float64)
     poses = np.array([(o.x, o.y, o.yaw) for o in reports], dtype=np.float64)
-    total = float(np.abs(np.diff(_path_length(poses))).sum()) if len(reports) > 1 else 0.0
+    length = _path_length(poses) if len(reports) > 1 else np.zeros(len(reports))
+    return reports, stamps, poses, length
+
+
+def _unchanged(
+    odometry: Sequence[Odometry], length: FloatArray, reason: str, frames: int = 0, pairs: int = 0
+) -> FloorOdometry:
+    """The account of odometry left as the wheels gave it (``length``: its cumulative travel), and why."""
+    total = float(np.abs(np.diff(length)).sum())
     return FloorOdometry(list(odometry), frames, pairs, 0, 1.0, 1.0, total, total, reason)
 
 
@@ -376,13 +385,10 @@ def floor_scaled_odometry(
     floor without texture, a camera that does not see the floor).
     """
     p = params or FloorOdometryParams()
-    reports = sorted(odometry, key=lambda o: o.stamp)
-    stamps = np.array([o.stamp for o in reports], dtype=np.float64)
-    poses = np.array([(o.x, o.y, o.yaw) for o in reports], dtype=np.float64)
-    length = _path_length(poses) if len(reports) > 1 else np.zeros(len(reports))
+    reports, stamps, poses, length = _reports(odometry)
 
     def unchanged(reason: str, frames: int = 0, pairs: int = 0) -> FloorOdometry:
-        return _unchanged(odometry, reason, frames, pairs)
+        return _unchanged(odometry, length, reason, frames, pairs)
 
     if len(reports) < 2:
         return unchanged("fewer than two odometry reports")
@@ -461,7 +467,7 @@ def odometry_for_slam(
     if wheels is None or not images:
         return wheels, config, None
     if team:
-        return wheels, config, _unchanged(wheels, TEAM_REASON)
+        return wheels, config, _unchanged(wheels, _reports(wheels)[3], TEAM_REASON)
     floor = floor_scaled_odometry(wheels, images, info, camera_mount, progress=progress)
     if floor.reason is not None:
         return wheels, config, floor
