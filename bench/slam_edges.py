@@ -9,7 +9,7 @@ keyframes — so an over-confident edge, or one made from a distorted scan, show
     .venv/bin/python bench/slam_edges.py new-building 2 [--worst 8] [--camera 320x240@4]
 
 ``--camera`` simulates the webcam's frames too and runs the SLAM on the floor odometry where they
-allow it, as the processing does (``bench/slam_sim.py --camera``).
+allow it, as the processing does (``bench/slam_sim.py``).
 """
 
 from __future__ import annotations

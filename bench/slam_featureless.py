@@ -3,10 +3,11 @@
 Along two straight parallel walls the scans cannot tell how far the rover moved (the scan
 Hessian is singular along the axis, reported as ``degeneracy`` ≈ 0); the SLAM then leans on the
 wheel odometry, its length scale calibrated online where the end walls are in reach (shown
-with and without that calibration; the wheels alone, no floor views: ``bench/slam_sim.py --camera
-320x240@4`` gives the SLAM on the floor odometry). The corridor length is measured as the largest distance of
-any pose from the first one (the rover starts 1 m from the west end wall and stops 1 m from the
-east one), against the same on the true path; the ATE is after rigid alignment.
+with and without that calibration; the wheels alone, no floor views: ``bench/slam_sim.py`` gives
+the SLAM on the floor odometry of the simulator's default frames). The corridor length is
+measured as the largest distance of any pose from the first one (the rover starts 1 m from the
+west end wall and stops 1 m from the east one), against the same on the true path; the ATE is
+after rigid alignment.
 
 The slip bound (from the truth) is what the best use of the odometry could reach: the position
 along the travel exact wherever an end wall is within the lidar's reach (the scans do fix it

@@ -21,14 +21,16 @@ slip's wander within and between the blind stretches is left (the simulator's sl
 with a 3 s correlation time, sim/motion.py). Positions once lost along the travel are not found
 again: what lies ahead is new map, and no loop closes along the corridors.
 
-``--camera 320x240@4`` simulates the webcam's frames as well (~25 ms each to render: a survey's
-600–1450 frames in 15–35 s) and runs the SLAM as the processing does, on the wheel odometry
-rescaled by the slip the floor views show (``slam.floor_odometry``) wherever the frames allow it;
-one more line per run says how many pairs of frames were used. The odometry column stays the
-wheels'.
+The webcam's frames are simulated as the simulator's default (320 × 240 at 4 fps, ~25 ms each to
+render: a survey's 600–1450 frames in 15–35 s; ``--camera WxH@FPS`` for others) and the SLAM runs
+as the processing does, on the wheel odometry rescaled by the slip the floor views show
+(``slam.floor_odometry``) wherever the frames allow it; one more line per run says how many pairs
+of frames were used. ``--wheels`` renders almost no frames and runs the SLAM on the wheels'
+odometry alone (as on frames too coarse for the floor views, e.g. ``--camera 160x120@2``). The
+odometry column stays the wheels'. The last line gives the mean ATE and the runs within 3 cm.
 
     .venv/bin/python bench/slam_sim.py [--worlds corridor,academic-block] [--seeds 1,2,3] [--slip-bound]
-        [--camera 320x240@4]
+        [--camera 640x480@10 | --wheels]
 """
 
 from __future__ import annotations
@@ -193,19 +195,25 @@ def main() -> None:
     parser.add_argument(
         "--slip-bound", action="store_true", help="also print the slip's cost in blind scans (truth)"
     )
-    parser.add_argument(
+    frames = parser.add_mutually_exclusive_group()
+    frames.add_argument(
         "--camera",
-        help="simulate the webcam's frames as WIDTHxHEIGHT@FPS (e.g. 320x240@4) and run the SLAM on the "
-        "odometry rescaled on the floor views where they allow it, as the processing does",
+        default=CameraSettings().text,
+        help="the webcam's frames as WIDTHxHEIGHT@FPS (default: the simulator's, %(default)s); the SLAM "
+        "runs on the odometry rescaled on the floor views where they allow it, as the processing does",
+    )
+    frames.add_argument(
+        "--wheels", action="store_true", help="render almost no frames: the SLAM on the wheels alone"
     )
     args = parser.parse_args()
-    camera = CameraSettings.parse(args.camera) if args.camera else None
+    camera = None if args.wheels else CameraSettings.parse(args.camera)
     rover = default_team(1)[0]
     print(
         f"{'world':<22}{'seed':>5}{'scans':>7}{'SLAM':>9}{'front end':>11}"
         f"{'odometry':>10}{'loops':>7}{'scans/s':>9}{'along':>8}{'cross':>8}"
     )
     warmed = False
+    ates: list[float] = []
     for world_name in args.worlds.split(","):
         for seed in (int(s) for s in args.seeds.split(",")):
             streams, path = simulated(world_name, seed, camera=camera)
@@ -217,6 +225,7 @@ def main() -> None:
                 run_slam(scans, odometry, rover.horizontal_lidar.mount, config)
                 warmed = True
             run = scored_run(scans, odometry, rover.horizontal_lidar.mount, config, path)
+            ates.append(run.ate_m)
             odo = np.array([(o.x, o.y, o.yaw) for o in wheels])
             odo_stamps = np.array([o.stamp for o in wheels])
             ate_odo = absolute_trajectory_error(odo_stamps, odo, path).ate_rmse_m
@@ -239,6 +248,8 @@ def main() -> None:
                     f"{'':<27}slip bound: {100 * blind:.0f} % of scans blind; ATE {100 * calibrated:.1f} cm "
                     f"with the calibrating steps' scale, {100 * own:.1f} cm with their own"
                 )
+    within = sum(ate <= 0.03 for ate in ates)
+    print(f"mean SLAM ATE {100 * np.mean(ates):.2f} cm; {within} of {len(ates)} runs within 3 cm")
 
 
 if __name__ == "__main__":

@@ -12,7 +12,7 @@ speed), so what depends on the number of scans rather than on the distance shows
         [--seeds 1,2,3]
 
 The SLAM runs on the wheels' odometry alone (almost no frames are rendered, as in
-``bench/slam_sim.py`` without ``--camera``). Simulated sessions are cached as
+``bench/slam_sim.py --wheels``). Simulated sessions are cached as
 ``bench/slam_sim.py``'s (roverscan-slam-sim in the temporary directory), keyed by world, speed and
 seed.
 """

@@ -69,10 +69,11 @@ CameraOption = Annotated[
     typer.Option(
         "--camera",
         help="Simulated webcam frames as WIDTHxHEIGHT@FPS. 320x240@4 or finer lets the processing "
-        "measure the wheels' slip on the floor (slower to simulate: ~25 ms per frame).",
+        "measure the wheels' slip on the floor (~25 ms per frame to render); 160x120@2 is cheaper "
+        "and leaves the SLAM on the wheels.",
     ),
 ]
-DEFAULT_CAMERA = "160x120@2"
+DEFAULT_CAMERA = "320x240@4"
 
 
 def _world_and_team(world_name: str, rovers: int, team_file: Path | None) -> tuple[World, list[RoverConfig]]:

@@ -25,7 +25,8 @@ def _simulate(out: Path, *camera: str, rovers: int = 1) -> Path:
 
 @pytest.fixture(scope="module")
 def fine_session(tmp_path_factory: pytest.TempPathFactory) -> Path:
-    return _simulate(tmp_path_factory.mktemp("floor") / "s", "--camera", "320x240@4")
+    """The simulator's default frames (320 × 240 at 4 fps) are fine enough."""
+    return _simulate(tmp_path_factory.mktemp("floor") / "s")
 
 
 def test_process_uses_the_floor_views(fine_session: Path, tmp_path: Path) -> None:
@@ -51,8 +52,8 @@ def test_slam_command_says_whether_it_used_the_floor(fine_session: Path, tmp_pat
     assert (tmp_path / "a.tum").read_text() != (tmp_path / "b.tum").read_text()
 
 
-def test_default_frames_keep_the_wheels(tmp_path: Path) -> None:
-    session = _simulate(tmp_path / "s")
+def test_coarse_frames_keep_the_wheels(tmp_path: Path) -> None:
+    session = _simulate(tmp_path / "s", "--camera", "160x120@2")
     result = CliRunner().invoke(app, ["slam", str(session), "--out", str(tmp_path / "t.tum")])
     assert result.exit_code == 0, result.output
     assert "floor odometry not used: frames too coarse" in result.output
@@ -61,7 +62,7 @@ def test_default_frames_keep_the_wheels(tmp_path: Path) -> None:
 def test_a_team_keeps_the_wheels(tmp_path: Path) -> None:
     # The merge relates and corrects the rovers on their wheels' odometry: with frames fine enough
     # for the floor, a team's rovers are still mapped on the wheels, and the report says why.
-    session = _simulate(tmp_path / "s", "--camera", "320x240@4", rovers=2)
+    session = _simulate(tmp_path / "s", rovers=2)
     report = process_session(session, tmp_path / "out")
     assert sorted(r["id"] for r in report["rovers"]) == ["r1", "r2"]
     for rover in report["rovers"]:

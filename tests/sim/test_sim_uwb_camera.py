@@ -98,7 +98,10 @@ def test_camera_sees_tags_in_the_right_column_and_colour(observer_yaw: float) ->
         bodies,
         settings=settings,
     )
-    assert len(images) == 3 and info.width == 160 and info.height == 120
+    assert len(images) == 3 and (info.width, info.height) == (settings.width_px, settings.height_px) == (
+        320,
+        240,
+    )
     model = PinholeModel.scaled(observer, settings)
     assert info.k[0] == pytest.approx(model.fx) and info.k[2] == pytest.approx(model.cx)
     mount = transform_points(mount_transform(observer.camera.mount), np.zeros((1, 3)))[0]

@@ -1,7 +1,8 @@
 """The webcam: a pinhole colour camera rendering the world by ray casting, frames as JPEG.
 
 The camera's intrinsics come from ``CameraConfig`` scaled to the simulated frame size (default
-160×120 at 2 fps, enough for tag detection and coarse colouring) and its pose from its mount; its
+320×240 at 4 fps: fine enough for the floor odometry, slam/floor_odometry.py, as well as for tag
+detection and colouring) and its pose from its mount; its
 optical axis is the mount's x axis. Frames are rendered without lens distortion, and the
 ``CameraInfo`` says so.
 
@@ -51,9 +52,9 @@ _NOTHING_RGB = np.array([28.0, 32.0, 38.0])  # what lies beyond an opening with 
 class CameraSettings:
     """Simulated frame size and rate, and the renderer's noise and reach."""
 
-    width_px: int = 160
-    height_px: int = 120
-    fps: float = 2.0
+    width_px: int = 320
+    height_px: int = 240
+    fps: float = 4.0
     noise_sigma: float = 2.0  # grey levels, before compression
     max_range_m: float = 60.0
 
