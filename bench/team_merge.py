@@ -23,7 +23,8 @@ its own alignment: the single-rover floor the merge starts from) and measures ev
 furniture are left out).
 In a corridor it also prints the merged length between the end walls (each end seen by its own
 rover). Merging's cost is CPU time (``time.process_time``) against that of the per-rover mapping
-(SLAM and clouds) of the same run.
+(SLAM and clouds) of the same run; with ``--products`` also against the whole processing without
+the merge (that mapping plus the products).
 
 ``--products`` also writes the merged survey's products as ``roverscan process`` does
 (``process.add_products``: segmentation, dimensions, the surface-filtered delivered cloud) and
@@ -389,7 +390,12 @@ def main() -> None:
             not_measured += [
                 f"{tag} {w.split(' not measured')[0].removeprefix('dimension ')}" for w in report["missing"]
             ]
-            print(f"  products {time.process_time() - p0:.1f} s CPU")
+            products_cpu_s = time.process_time() - p0
+            whole = mapping_cpu_s + products_cpu_s
+            print(
+                f"  products {products_cpu_s:.1f} s CPU; the merge adds {100 * merge_cpu_s / whole:.0f} % to "
+                f"the processing's CPU without it ({whole:.1f} s: mapping and products)"
+            )
     if args.products:
         print_products_summary(product_figures)
         print(
