@@ -9,10 +9,13 @@ within 3 cm. A slower rover takes more scans per metre (5.5 revolutions a second
 speed), so what depends on the number of scans rather than on the distance shows here.
 
     .venv/bin/python bench/slam_speeds.py [--speeds 0.12,0.18,0.25] [--worlds corridor,new-building]
+        [--camera WxH@FPS | --wheels]
         [--seeds 1,2,3]
 
-The SLAM runs on the wheels' odometry alone (almost no frames are rendered, as in
-``bench/slam_sim.py --wheels``). Simulated sessions are cached as
+The webcam's frames are the simulator's default (``--camera WxH@FPS`` for others) and the SLAM runs
+as the processing does, on the odometry rescaled on the floor views where they allow it
+(``bench/slam_sim.py``); ``--wheels`` renders almost no frames and runs it on the wheels' odometry
+alone (``bench/slam_sim.py --wheels``). Simulated sessions are cached as
 ``bench/slam_sim.py``'s (roverscan-slam-sim in the temporary directory), keyed by world, speed and
 seed.
 """
@@ -28,7 +31,9 @@ import argparse
 import numpy as np
 
 from roverscan.config.team import default_team
+from roverscan.sim.camera import CameraSettings
 from roverscan.slam import SlamConfig
+from roverscan.slam.floor_odometry import odometry_for_slam
 from slam_sim import WORLDS, scored_run, simulated
 
 
@@ -38,7 +43,17 @@ def main() -> None:
     parser.add_argument("--speeds", default="0.12,0.18,0.25", help="comma-separated, m/s (at most 0.3)")
     parser.add_argument("--worlds", default=",".join(WORLDS))
     parser.add_argument("--seeds", default="1,2,3")
+    frames = parser.add_mutually_exclusive_group()
+    frames.add_argument(
+        "--camera",
+        default=CameraSettings().text,
+        help="the webcam's frames as WIDTHxHEIGHT@FPS (default: the simulator's, %(default)s)",
+    )
+    frames.add_argument(
+        "--wheels", action="store_true", help="render almost no frames: the SLAM on the wheels alone"
+    )
     args = parser.parse_args()
+    camera = None if args.wheels else CameraSettings.parse(args.camera)
     speeds = [float(s) for s in args.speeds.split(",")]
     if any(not 0 < s <= 0.3 for s in speeds):
         raise SystemExit(f"--speeds: every speed must be in (0, 0.3] m/s, got {args.speeds}")
@@ -52,9 +67,12 @@ def main() -> None:
     for speed in speeds:
         for world_name in args.worlds.split(","):
             for seed in (int(s) for s in args.seeds.split(",")):
-                streams, path = simulated(world_name, seed, speed)
+                streams, path = simulated(world_name, seed, speed, camera)
                 scans = streams.horizontal_scans
-                run = scored_run(scans, streams.odometry, mount, SlamConfig(), path)
+                odometry, config, _ = odometry_for_slam(
+                    streams.odometry, streams.images, streams.camera_info, rover.camera.mount, SlamConfig()
+                )
+                run = scored_run(scans, odometry, mount, config, path)
                 summary[speed].append(run.ate_m)
                 print(
                     f"{speed:>6.2f} {world_name:<22}{seed:>5}{len(scans):>7}{100 * run.ate_m:>7.2f}cm"

@@ -133,17 +133,29 @@ def test_the_view_follows_the_lens_distortion() -> None:
     np.testing.assert_allclose(undone, np.stack([plain.map_u[both], plain.map_v[both]], axis=-1), atol=0.05)
 
 
-def test_fast_frames_are_thinned_to_pairs_about_five_centimetres_apart() -> None:
-    # 10 fps at 0.25 m/s, then standing still for 2 s, then 4 fps: every second frame while
-    # driving at 10 fps (5 cm apart), one at least 0.2 s after the last standing, every frame at
-    # 4 fps.
-    times = np.arange(0.0, 12.0, 0.01)
-    x = np.where(times < 4.0, 0.25 * times, np.where(times < 6.0, 1.0, 1.0 + 0.25 * (times - 6.0)))
-    wheels = PoseTrack(times, np.stack([x, np.zeros_like(x), np.zeros_like(x)], axis=-1))
-    stamps = np.concatenate([np.arange(0.0, 6.0, 0.1), np.arange(6.0, 11.9, 0.25)])
+def test_frames_are_thinned_to_pairs_about_five_centimetres_apart() -> None:
+    # 10 fps at 0.25 m/s, standing still for 2 s, then at 4 fps: 0.25 m/s, 0.12 m/s, 0.17 m/s and
+    # turning in place at 1 rad/s. Every second frame at 10 fps (5 cm apart), one at least 0.6 s
+    # after the last while standing, every frame at 4 fps and 0.25 m/s (6.25 cm), every second
+    # at 0.12 m/s (6 cm: pairs 3 cm apart come out biased), every frame at 0.17 m/s (4.25 cm:
+    # skipping one would pair them 8.5 cm apart) and in the turn.
+    times = np.arange(0.0, 26.0, 0.001)
+    segments = [times < 4.0, times < 6.0, times < 12.0, times < 18.0, times < 22.0]
+    v = np.select(segments, [0.25, 0.0, 0.25, 0.12, 0.17], 0.0)
+    w = np.where(times >= 22.0, 1.0, 0.0)
+    yaw = np.concatenate([[0.0], np.cumsum(w[:-1] * 0.001)])
+    x = np.concatenate([[0.0], np.cumsum(v[:-1] * 0.001)])
+    wheels = PoseTrack(times, np.stack([x, np.zeros_like(x), yaw], axis=-1))
+    stamps = np.concatenate([np.arange(0.0, 6.0, 0.1), np.arange(6.0, 25.9, 0.25)])
     kept = stamps[_thinned(stamps, wheels.at(stamps), FloorOdometryParams())]
-    driving = kept[kept < 4.0]
-    assert np.allclose(np.diff(driving), 0.2)
-    standing = np.diff(kept[(kept > 4.0) & (kept < 6.0)])
-    assert np.all((standing > 0.19) & (standing < 0.31))
-    np.testing.assert_array_equal(kept[kept > 6.1], stamps[stamps > 6.1])
+
+    def within(a: float, b: float, of: np.ndarray) -> np.ndarray:
+        return of[(of > a) & (of < b)]
+
+    assert np.allclose(np.diff(kept[kept < 4.0]), 0.2)
+    standing = np.diff(within(3.95, 6.0, kept))  # from the last frame driving
+    assert standing.size >= 2 and np.all((standing > 0.59) & (standing < 0.71))
+    np.testing.assert_array_equal(within(6.1, 12.0, kept), within(6.1, 12.0, stamps))
+    assert np.allclose(np.diff(within(12.1, 18.0, kept)), 0.5)
+    np.testing.assert_array_equal(within(18.1, 22.0, kept), within(18.1, 22.0, stamps))
+    np.testing.assert_array_equal(kept[kept > 22.1], stamps[stamps > 22.1])

@@ -52,13 +52,19 @@ class FloorOdometryParams:
     min_focal_px: float = 250.0  # coarser frames do not resolve the floor well enough
     min_visible: float = 0.3  # refuse a camera that sees less of the grid than this share
     max_step_m: float = 0.09  # pairs farther apart (by the wheels) are not registered
-    max_gap_s: float = 0.5
-    # A frame is registered to the last one taken once the wheels moved this far since it, or this
-    # long passed: a pair's error is ~2 mm whatever its length, and pairs ~2.5 cm apart (10 fps at
-    # 0.25 m/s) also came out biased (+0.12 mm a pair, +0.5 % of the travel), so faster frames
-    # are thinned to ~5 cm pairs; at 4 fps every frame is taken.
+    max_gap_s: float = 1.0
+    # A frame is registered to the last one taken once the wheels moved this far since it, turned
+    # this much, or this long passed: a pair's error is ~2–4 mm whatever its length, and short
+    # pairs also came out biased (2.5 cm apart, 640 × 480 at 10 fps and 0.25 m/s: +0.12 mm a pair,
+    # +0.5 % of the travel; 3 cm apart, 320 × 240 at 4 fps and 0.12 m/s: −0.20 mm, −0.7 %), so
+    # frames are thinned to pairs of 4.5–7.5 cm however fast they come or slowly the rover drives
+    # (a frame is taken early when skipping it would make the pair longer than
+    # ``max_thinned_step_m``); at 4 fps and 0.25 m/s every frame is taken, and in a turn every
+    # frame 3° or more apart.
     min_pair_step_m: float = 0.045
-    min_pair_gap_s: float = 0.2
+    max_thinned_step_m: float = 0.075
+    min_pair_turn_rad: float = 0.05
+    min_pair_gap_s: float = 0.6
     min_moving_step_m: float = 0.005  # a pair counts as moving when the wheels went this far
     min_used_share: float = 0.5  # of the moving pairs, else the wheels are kept
     min_correlation: float = 0.6
@@ -207,17 +213,25 @@ def _path_length(poses: FloatArray) -> FloatArray:
 
 def _thinned(stamps: FloatArray, wheels: FloatArray, params: FloorOdometryParams) -> NDArray[np.intp]:
     """Which of the frames (their stamps in time order and the wheels' poses there) to register:
-    each one once the wheels moved ``min_pair_step_m`` since the last one taken or
-    ``min_pair_gap_s`` passed."""
+    each one once the wheels moved ``min_pair_step_m`` since the last one taken, turned
+    ``min_pair_turn_rad`` or ``min_pair_gap_s`` passed, and each one the next frame would already
+    be more than ``max_thinned_step_m`` away from (frames ~4.4 cm apart are not paired 8.8 cm
+    apart)."""
     if len(stamps) < 3:
         return np.arange(len(stamps))
+
+    def distance(a: int, b: int) -> float:
+        step = relative(wheels[a], wheels[b])
+        return math.hypot(float(step[0]), float(step[1]))
+
     kept = [0]
     for k in range(1, len(stamps)):
         last = kept[-1]
-        step = relative(wheels[last], wheels[k])
         if (
-            math.hypot(float(step[0]), float(step[1])) >= params.min_pair_step_m
+            distance(last, k) >= params.min_pair_step_m
+            or abs(float(relative(wheels[last], wheels[k])[2])) >= params.min_pair_turn_rad
             or stamps[k] - stamps[last] >= params.min_pair_gap_s
+            or (k + 1 < len(stamps) and distance(last, k + 1) > params.max_thinned_step_m)
         ):
             kept.append(k)
     return np.array(kept, dtype=np.intp)
