@@ -60,10 +60,10 @@ class FloorOdometryParams:
     # frames are thinned to pairs of 4.5–7.5 cm however fast they come or slowly the rover drives
     # (a frame is taken early when skipping it would make the pair longer than
     # ``max_thinned_step_m``); at 4 fps and 0.25 m/s every frame is taken, and in a turn every
-    # frame 3° or more apart.
+    # frame 8.6° or more apart (at the rover's 60°/s every frame at 4 fps, every second at 10).
     min_pair_step_m: float = 0.045
     max_thinned_step_m: float = 0.075
-    min_pair_turn_rad: float = 0.05
+    min_pair_turn_rad: float = 0.15
     min_pair_gap_s: float = 0.6
     min_moving_step_m: float = 0.005  # a pair counts as moving when the wheels went this far
     min_used_share: float = 0.5  # of the moving pairs, else the wheels are kept
