@@ -220,18 +220,21 @@ def _thinned(stamps: FloatArray, wheels: FloatArray, params: FloorOdometryParams
     if len(stamps) < 3:
         return np.arange(len(stamps))
 
-    def distance(a: int, b: int) -> float:
-        step = relative(wheels[a], wheels[b])
+    def distance(step: FloatArray) -> float:
         return math.hypot(float(step[0]), float(step[1]))
 
     kept = [0]
     for k in range(1, len(stamps)):
         last = kept[-1]
+        step = relative(wheels[last], wheels[k])
         if (
-            distance(last, k) >= params.min_pair_step_m
-            or abs(float(relative(wheels[last], wheels[k])[2])) >= params.min_pair_turn_rad
+            distance(step) >= params.min_pair_step_m
+            or abs(float(step[2])) >= params.min_pair_turn_rad
             or stamps[k] - stamps[last] >= params.min_pair_gap_s
-            or (k + 1 < len(stamps) and distance(last, k + 1) > params.max_thinned_step_m)
+            or (
+                k + 1 < len(stamps)
+                and distance(relative(wheels[last], wheels[k + 1])) > params.max_thinned_step_m
+            )
         ):
             kept.append(k)
     return np.array(kept, dtype=np.intp)
