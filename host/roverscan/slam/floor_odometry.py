@@ -97,7 +97,7 @@ class FloorOdometry:
     """The rescaled odometry and what the floor views gave."""
 
     odometry: list[Odometry]
-    frames: int  # the frames registered (fewer than recorded where they come < 4.5 cm and 0.2 s apart)
+    frames: int  # the frames registered (fewer than recorded where they come < 4.5 cm apart, _thinned)
     pairs: int
     pairs_used: int
     scale_min: float
