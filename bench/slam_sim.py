@@ -187,14 +187,8 @@ def slip_bound(streams: RoverStreams, path: TruePath, config: SlamConfig) -> tup
     return float(np.mean(blind)), bound(ratio(calibrating)), bound(ratio(blind))
 
 
-def main() -> None:
-    """Run every world and seed and print one line each."""
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--worlds", default=",".join(WORLDS))
-    parser.add_argument("--seeds", default="1,2,3")
-    parser.add_argument(
-        "--slip-bound", action="store_true", help="also print the slip's cost in blind scans (truth)"
-    )
+def add_frames_arguments(parser: argparse.ArgumentParser) -> None:
+    """``--camera WxH@FPS`` (default: the simulator's frames) or ``--wheels`` (almost none)."""
     frames = parser.add_mutually_exclusive_group()
     frames.add_argument(
         "--camera",
@@ -205,8 +199,24 @@ def main() -> None:
     frames.add_argument(
         "--wheels", action="store_true", help="render almost no frames: the SLAM on the wheels alone"
     )
+
+
+def frames_of(args: argparse.Namespace) -> CameraSettings | None:
+    """The frames ``simulated`` renders for the parsed ``add_frames_arguments``."""
+    return None if args.wheels else CameraSettings.parse(args.camera)
+
+
+def main() -> None:
+    """Run every world and seed and print one line each."""
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--worlds", default=",".join(WORLDS))
+    parser.add_argument("--seeds", default="1,2,3")
+    parser.add_argument(
+        "--slip-bound", action="store_true", help="also print the slip's cost in blind scans (truth)"
+    )
+    add_frames_arguments(parser)
     args = parser.parse_args()
-    camera = None if args.wheels else CameraSettings.parse(args.camera)
+    camera = frames_of(args)
     rover = default_team(1)[0]
     print(
         f"{'world':<22}{'seed':>5}{'scans':>7}{'SLAM':>9}{'front end':>11}"

@@ -31,10 +31,9 @@ import argparse
 import numpy as np
 
 from roverscan.config.team import default_team
-from roverscan.sim.camera import CameraSettings
 from roverscan.slam import SlamConfig
 from roverscan.slam.floor_odometry import odometry_for_slam
-from slam_sim import WORLDS, scored_run, simulated
+from slam_sim import WORLDS, add_frames_arguments, frames_of, scored_run, simulated
 
 
 def main() -> None:
@@ -43,17 +42,9 @@ def main() -> None:
     parser.add_argument("--speeds", default="0.12,0.18,0.25", help="comma-separated, m/s (at most 0.3)")
     parser.add_argument("--worlds", default=",".join(WORLDS))
     parser.add_argument("--seeds", default="1,2,3")
-    frames = parser.add_mutually_exclusive_group()
-    frames.add_argument(
-        "--camera",
-        default=CameraSettings().text,
-        help="the webcam's frames as WIDTHxHEIGHT@FPS (default: the simulator's, %(default)s)",
-    )
-    frames.add_argument(
-        "--wheels", action="store_true", help="render almost no frames: the SLAM on the wheels alone"
-    )
+    add_frames_arguments(parser)
     args = parser.parse_args()
-    camera = None if args.wheels else CameraSettings.parse(args.camera)
+    camera = frames_of(args)
     speeds = [float(s) for s in args.speeds.split(",")]
     if any(not 0 < s <= 0.3 for s in speeds):
         raise SystemExit(f"--speeds: every speed must be in (0, 0.3] m/s, got {args.speeds}")

@@ -64,7 +64,7 @@ from roverscan.process import (
     SurveyMap,
     add_products,
     combine_rovers,
-    map_rover,
+    map_rovers,
     rover_entry,
     score_report,
 )
@@ -254,7 +254,6 @@ def mapped_rovers(reader: SessionReader, run_dir: Path, cached: bool) -> tuple[l
     cached and there), and the mapping's wall and CPU time (SLAM + clouds) of the run that made them."""
     timing = run_dir / "mapping.json"
     paths = {r: run_dir / f"map-{r}.pkl" for r in reader.rover_ids}
-    team = len(reader.rover_ids) > 1  # as process_session decides (every rover here has scans)
     if cached and timing.exists() and all(p.exists() for p in paths.values()):
         loaded = {}
         for r in reader.rover_ids:
@@ -269,10 +268,8 @@ def mapped_rovers(reader: SessionReader, run_dir: Path, cached: bool) -> tuple[l
             return maps, float(times["wall_s"]), float(times["cpu_s"])
     timer = StageTimer()
     c0 = time.process_time()
-    maps = [
-        map_rover(r, reader.rover_config(r), reader.streams(r), timer, 0.02, silent, team)
-        for r in reader.rover_ids
-    ]
+    recorded = [(r, reader.rover_config(r), reader.streams(r)) for r in reader.rover_ids]
+    maps = map_rovers(recorded, timer, 0.02, silent)
     cpu_s = time.process_time() - c0
     wall_s = timer.timings["slam"] + timer.timings["cloud"]
     if cached:

@@ -152,6 +152,18 @@ def map_rover(
     return RoverMap(rover_id, config, streams, slam, cloud, floor)
 
 
+def map_rovers(
+    recorded: list[tuple[str, RoverConfig, RoverStreams]],
+    timer: StageTimer,
+    voxel_m: float,
+    progress: ProgressCallback,
+) -> list[RoverMap]:
+    """Every rover that recorded horizontal scans mapped (``map_rover``): the rovers of a session of
+    more than one are a team whose maps are merged, so they keep their wheels' odometry."""
+    team = len(recorded) > 1
+    return [map_rover(*rover, timer, voxel_m, progress, team) for rover in recorded]
+
+
 def combine_rovers(rover_maps: list[RoverMap]) -> SurveyMap:
     """Place the rovers' maps in one frame: the first rover's map frame is the survey frame.
 
@@ -398,8 +410,7 @@ def process_session(
             warnings.append(f"{rover_id}: no horizontal scans; rover skipped")
             continue
         recorded.append((rover_id, config, streams))
-    team = len(recorded) > 1  # the rovers' maps are merged
-    rover_maps = [map_rover(*rover, timer, voxel_m, progress, team) for rover in recorded]
+    rover_maps = map_rovers(recorded, timer, voxel_m, progress)
 
     report: dict[str, Any] = {
         "roverscan_version": __version__,

@@ -130,15 +130,14 @@ def test_joint_graph_ties_both_trajectories_and_merges_the_grids(
 
 
 def test_merged_grid_holds_both_rovers_halves(survey: SimulatedSurvey, tmp_path: Path) -> None:
-    from roverscan.process import RoverMap, StageTimer, combine_rovers, map_rover
+    from roverscan.process import RoverMap, StageTimer, combine_rovers, map_rovers
     from roverscan.progress import silent
     from roverscan.session.reader import SessionReader
 
     reader = SessionReader(write_session(survey, tmp_path / "session"))
     timer = StageTimer()
-    maps: list[RoverMap] = [
-        map_rover(r, reader.rover_config(r), reader.streams(r), timer, 0.05, silent) for r in reader.rover_ids
-    ]
+    recorded = [(r, reader.rover_config(r), reader.streams(r)) for r in reader.rover_ids]
+    maps: list[RoverMap] = map_rovers(recorded, timer, 0.05, silent)
     merged = combine_rovers(maps)
     assert merged.grid is not None and merged.merge is not None and merged.merge.joint is not None
     grid = merged.grid

@@ -378,12 +378,16 @@ def _reports(odometry: Sequence[Odometry]) -> tuple[list[Odometry], FloatArray, 
     return reports, stamps, poses, length
 
 
+def _travel_m(length: FloatArray) -> float:
+    """The distance driven along a cumulative travel (reversing counts as driving)."""
+    return float(np.abs(np.diff(length)).sum())
+
+
 def _unchanged(
-    odometry: Sequence[Odometry], length: FloatArray, reason: str, frames: int = 0, pairs: int = 0
+    odometry: Sequence[Odometry], travel_m: float, reason: str, frames: int = 0, pairs: int = 0
 ) -> FloorOdometry:
-    """The account of odometry left as the wheels gave it (``length``: its cumulative travel), and why."""
-    total = float(np.abs(np.diff(length)).sum())
-    return FloorOdometry(list(odometry), frames, pairs, 0, 1.0, 1.0, total, total, reason)
+    """The account of odometry left as the wheels gave it (``travel_m``: the distance it drove), and why."""
+    return FloorOdometry(list(odometry), frames, pairs, 0, 1.0, 1.0, travel_m, travel_m, reason)
 
 
 def floor_scaled_odometry(
@@ -403,9 +407,10 @@ def floor_scaled_odometry(
     """
     p = params or FloorOdometryParams()
     reports, stamps, poses, length = _reports(odometry)
+    total = _travel_m(length)
 
     def unchanged(reason: str, frames: int = 0, pairs: int = 0) -> FloorOdometry:
-        return _unchanged(odometry, length, reason, frames, pairs)
+        return _unchanged(odometry, total, reason, frames, pairs)
 
     if len(reports) < 2:
         return unchanged("fewer than two odometry reports")
@@ -454,7 +459,7 @@ def floor_scaled_odometry(
         int(used.sum()),
         float(scale_at_frames.min()),
         float(scale_at_frames.max()),
-        float(np.abs(np.diff(length)).sum()),
+        total,
         corrected,
     )
 
@@ -484,7 +489,7 @@ def odometry_for_slam(
     if wheels is None or not images:
         return wheels, config, None
     if team:
-        return wheels, config, _unchanged(wheels, _reports(wheels)[3], TEAM_REASON)
+        return wheels, config, _unchanged(wheels, _travel_m(_reports(wheels)[3]), TEAM_REASON)
     floor = floor_scaled_odometry(wheels, images, info, camera_mount, progress=progress)
     if floor.reason is not None:
         return wheels, config, floor
